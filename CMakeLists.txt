@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.20)
+project(illum VERSION 0.1.0 LANGUAGES C CXX)
+
+# illum: the classic illumination models (ambient, Lambert, Phong) as a library,
+# a CPU reference renderer (Embree) and the `illum` command line.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ILLUM_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(ILLUM_BUILD_TESTS "Build the tests" ON)
+option(ILLUM_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra)
+if(ILLUM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Put the `illum` executable at build/illum, as the README says.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+find_package(glm REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# --- illum::core: model, camera, scene, meshes, images, scene files (no OpenGL) ---
+# Every .cpp of src/core (model, camera, scene, meshes, images, scene files) and src/rt
+# (the Embree renderer) is part of the library.
+file(GLOB ILLUM_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/rt/*.cpp)
+add_library(illum_core ${ILLUM_CORE_SOURCES})
+add_library(illum::core ALIAS illum_core)
+target_include_directories(illum_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(illum_core
+  PUBLIC glm::glm
+  PRIVATE embree TBB::tbb assimp::assimp nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+target_compile_definitions(illum_core PRIVATE
+  ILLUM_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+
+# --- the command line ---
+add_executable(illum apps/illum/main.cpp apps/illum/commands.cpp)
+target_link_libraries(illum PRIVATE illum::core CLI11::CLI11)
+
+if(ILLUM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ILLUM_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

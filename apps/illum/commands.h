@@ -1,0 +1,28 @@
+#pragma once
+// The subcommands of `illum`; each returns the process exit code
+// (0 success, 1 bad input, 2 bad usage, 130 interrupted).
+
+#include <optional>
+#include <string>
+
+#include "illum/render.h"
+
+namespace illum::app {
+
+/// Options shared by the commands that render pictures.
+struct ImageArgs {
+  std::string output;
+  int width = 800;
+  int height = 600;
+  bool widthSet = false, heightSet = false;
+  std::string model;       ///< empty: the scene's own
+  std::string components = "all";
+  bool srgb = false;
+  bool quiet = false;
+};
+
+int render(const std::string& scenePath, const ImageArgs& args);
+int figure(const std::string& name, const ImageArgs& args);
+int decompose(const std::string& scenePath, const ImageArgs& args);
+
+}  // namespace illum::app

@@ -1,0 +1,80 @@
+// illum: the classic illumination models (ambient, Lambert, Phong) as the course defines
+// them. `illum --help` lists the commands.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "commands.h"
+
+namespace {
+
+// Options shared by the picture-making commands.
+void addImageOptions(CLI::App* cmd, illum::app::ImageArgs& a, bool withModel, int w, int h) {
+  cmd->add_option("-o,--output", a.output, "output PNG file")->required();
+  cmd->add_option("--width", a.width, "image width in pixels (default " + std::to_string(w) + ")");
+  cmd->add_option("--height", a.height, "image height in pixels (default " + std::to_string(h) + ")");
+  if (withModel) {
+    cmd->add_option("--model", a.model,
+                    "illumination model: course, opengl, phong, blinn-phong (default: the scene's)");
+    cmd->add_option("--components", a.components,
+                    "terms to keep, comma-separated: ambient,diffuse,specular (default all)");
+  }
+  cmd->add_flag("--srgb", a.srgb, "encode the output with the sRGB curve (default off: values as computed)");
+  cmd->add_flag("-q,--quiet", a.quiet, "no progress bar or messages");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"illum: the classic illumination models (ambient, diffuse, specular) rendered "
+               "exactly as the course defines them.\nExit codes: 0 success, 1 bad input, "
+               "2 bad usage, 130 interrupted."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "illum 0.1.0");
+
+  illum::app::ImageArgs renderArgs, figureArgs, decomposeArgs;
+  std::string scene, figureName, decomposeScene;
+
+  CLI::App* render = app.add_subcommand("render", "render a scene file to a PNG with the CPU renderer");
+  render->add_option("scene", scene, "scene file (JSON, see docs/scene-format.md)")->required();
+  addImageOptions(render, renderArgs, true, 800, 600);
+
+  CLI::App* figure = app.add_subcommand("figure", "reproduce a figure of the course: shine (the four "
+                                        "spheres of shine 0.2, 0.5, 0.8, 0.99) or falloff (the "
+                                        "highlight's falloff plotted against the angle)");
+  figure->add_option("name", figureName, "shine or falloff")->required();
+  addImageOptions(figure, figureArgs, false, 1600, 600);
+
+  CLI::App* decompose = app.add_subcommand(
+      "decompose", "show ambient, + diffuse, + specular and their sum side by side");
+  decompose->add_option("scene", decomposeScene, "scene file (JSON)")->required();
+  addImageOptions(decompose, decomposeArgs, true, 400, 300);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  auto mark = [](CLI::App* cmd, illum::app::ImageArgs& a) {
+    a.widthSet = cmd->count("--width") > 0;
+    a.heightSet = cmd->count("--height") > 0;
+  };
+  if (render->parsed()) {
+    mark(render, renderArgs);
+    return illum::app::render(scene, renderArgs);
+  }
+  if (figure->parsed()) {
+    mark(figure, figureArgs);
+    return illum::app::figure(figureName, figureArgs);
+  }
+  mark(decompose, decomposeArgs);
+  return illum::app::decompose(decomposeScene, decomposeArgs);
+}

@@ -1,0 +1,16 @@
+#pragma once
+// Point lights: omnidirectional, with three colours as in OpenGL and libg3x (SPEC §4).
+
+#include <glm/vec3.hpp>
+
+namespace illum {
+
+/// A point light. Default: white, at (5,5,5), the camera's default place (SPEC §4).
+struct PointLight {
+  glm::vec3 position{5.0f, 5.0f, 5.0f};  ///< world position L
+  glm::vec3 ambient{1.0f};   ///< La, used by the opengl model only (SPEC §7)
+  glm::vec3 diffuse{1.0f};   ///< Ld, multiplies the diffuse term
+  glm::vec3 specular{1.0f};  ///< Ls = Col^L, the colour of the highlight
+};
+
+}  // namespace illum

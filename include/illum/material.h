@@ -1,0 +1,39 @@
+#pragma once
+// Materials of the course model: a colour and the coefficients {ambi, diff, spec, shine,
+// alpha} in [0,1] (shared/SPEC.md §2, §4), plus the ray-traced coefficients of SPEC §8.
+
+#include <glm/vec3.hpp>
+#include <string>
+
+namespace illum {
+
+/// A surface material. Defaults are those of the scene format (docs/scene-format.md).
+struct Material {
+  glm::vec3 color{1.0f, 0.0f, 0.0f};  ///< Col^Ω, the object's colour (default red, SPEC §8)
+  float ambi = 0.1f;   ///< ambient coefficient in [0,1] (default 0.1)
+  float diff = 0.5f;   ///< diffuse (Lambert) coefficient in [0,1] (default 0.5)
+  float spec = 0.5f;   ///< specular coefficient in [0,1] (default 0.5)
+  float shine = 0.8f;  ///< shininess in [0,1]; course exponent 1/(1-shine) (default 0.8)
+  float alpha = 0.0f;  ///< libg3x's pseudo-transparency, 0 = opaque (default 0)
+  float reflection = 0.0f;    ///< kr, mirror weight for the ray tracer (default 0)
+  float transparency = 0.0f;  ///< kt, refraction weight for the ray tracer (default 0)
+  float ior = 1.0f;           ///< index of refraction (default 1)
+
+  Material() = default;
+  /// libg3x-style constructor, as g3x_Material(col, ambi, diff, spec, shine, alpha).
+  Material(glm::vec3 col, float ambi, float diff, float spec, float shine, float alpha = 0.0f)
+      : color(col), ambi(ambi), diff(diff), spec(spec), shine(shine), alpha(alpha) {}
+};
+
+/// The OpenGL material libg3x's g3x_Material sets (SPEC §3): ambient = ambi·col,
+/// diffuse = diff·col, specular = spec·col, shininess = 128·shine, alpha on every colour.
+struct GlMaterial {
+  glm::vec3 ambient, diffuse, specular;
+  float shininess;
+  float alpha;
+};
+
+/// g3x_Material's mapping of a course material to glMaterial values.
+GlMaterial toGlMaterial(const Material& m);
+
+}  // namespace illum

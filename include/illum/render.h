@@ -1,0 +1,27 @@
+#pragma once
+// The CPU reference renderer: one ray per pixel centre through Embree 3, exact spheres and
+// smooth-shaded meshes, shaded with the scene's model. Tiles are spread over all cores.
+
+#include <functional>
+#include <optional>
+
+#include "illum/image.h"
+#include "illum/scene.h"
+
+namespace illum {
+
+/// What to render and how.
+struct RenderOptions {
+  int width = 800;                   ///< image width in pixels (default 800)
+  int height = 600;                  ///< image height in pixels (default 600)
+  std::optional<Model> model;        ///< overrides the scene's model when set
+  int components = AllComponents;    ///< component mask (default all three)
+  bool progress = false;             ///< progress bar on stderr (a terminal only; default off)
+  /// Polled by workers; when it returns true rendering stops and throws Interrupted.
+  std::function<bool()> cancelled;
+};
+
+/// Renders the scene into a linear float image (values unclamped).
+Image render(const Scene& scene, const RenderOptions& options = {});
+
+}  // namespace illum

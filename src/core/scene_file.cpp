@@ -1,0 +1,550 @@
+// The JSON scene format (docs/scene-format.md): SPEC §8's keys plus transforms, meshes,
+// generated primitives and the ray-tracer settings. Every key is optional and defaults to
+// the struct defaults of scene.h & co. (which are SPEC §4's values). Every error is an
+// InputError `name:line:column: message` located at the offending value or key.
+
+#include "illum/scene_file.h"
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/json_value.h"
+#include "illum/error.h"
+#include "illum/mesh_file.h"
+#include "illum/primitives.h"
+#include "illum/transform.h"
+
+namespace illum {
+namespace {
+
+using json::Location;
+using json::Member;
+using json::Value;
+
+constexpr float kPi = 3.14159265358979323846f;
+constexpr int kMaxResolution = 4096;   // 4096 segments: ~16 M triangles for a sphere
+constexpr int kMaxDepth = 1000;        // raytrace.depth
+constexpr int kMaxSamples = 65536;     // raytrace.samples
+
+// Shortest decimal form of a number, for messages ("1.5", "-2", "1e+300").
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+std::string joinNames(const std::vector<const char*>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) out += ", ";
+    out += names[i];
+  }
+  return out;
+}
+
+const std::vector<const char*> kShapes = {"sphere", "cube", "cylinder", "cone",
+                                          "torus",  "plane", "mesh"};
+const std::vector<const char*> kModels = {"course", "opengl", "phong", "blinn-phong"};
+
+// Reads one parsed document into a Scene; `name` prefixes every message.
+class SceneReader {
+ public:
+  SceneReader(std::string name, std::string baseDir)
+      : name_(std::move(name)), baseDir_(std::move(baseDir)) {}
+
+  Scene read(const Value& root) {
+    expectObject(root, "scene");
+    checkKeys(root,
+              {"camera", "lights", "model", "background", "ambient", "objects", "raytrace",
+               "$schema", "comment"},
+              "the scene");
+    Scene scene;
+    if (const Value* v = root.find("$schema")) string(*v, "$schema");
+    if (const Value* v = root.find("camera")) scene.camera = camera(*v);
+    if (const Value* v = root.find("lights")) scene.lights = lights(*v);
+    if (const Value* v = root.find("model")) scene.model = model(*v);
+    if (const Value* v = root.find("background")) scene.background = color(*v, "background");
+    if (const Value* v = root.find("ambient")) scene.ambient = nonNegativeVec3(*v, "ambient");
+    if (const Value* v = root.find("raytrace")) scene.raytrace = raytrace(*v);
+    if (const Value* v = root.find("objects")) {
+      expectArray(*v, "objects");
+      for (std::size_t i = 0; i < v->items().size(); ++i)
+        scene.objects.push_back(object(v->items()[i], "objects[" + std::to_string(i) + "]"));
+    }
+    return scene;
+  }
+
+ private:
+  std::string name_;
+  std::string baseDir_;
+
+  [[noreturn]] void fail(Location loc, const std::string& message) const {
+    throw InputError(json::formatLocation(name_, loc) + ": " + message);
+  }
+
+  [[noreturn]] void wrongType(const Value& v, const std::string& field,
+                              const std::string& expected) const {
+    fail(v.location(), quoted(field) + " must be " + expected + ", got " + json::typeName(v.type()));
+  }
+
+  // Rejects keys not in `allowed` ("comment" is accepted everywhere, as a string).
+  void checkKeys(const Value& obj, std::vector<const char*> allowed,
+                 const std::string& what) const {
+    for (const Member& m : obj.members()) {
+      bool known = m.key == "comment";
+      for (const char* a : allowed) known = known || m.key == a;
+      if (!known)
+        fail(m.keyLocation, "unknown key " + quoted(m.key) + " in " + what +
+                                "; expected one of: " + joinNames(allowed));
+      if (m.key == "comment") string(m.value, "comment");
+    }
+  }
+
+  const Value& expectObject(const Value& v, const std::string& field) const {
+    if (!v.isObject()) wrongType(v, field, "an object");
+    return v;
+  }
+
+  const Value& expectArray(const Value& v, const std::string& field) const {
+    if (!v.isArray()) wrongType(v, field, "an array");
+    return v;
+  }
+
+  const std::string& string(const Value& v, const std::string& field) const {
+    if (!v.isString()) wrongType(v, field, "a string");
+    return v.asString();
+  }
+
+  bool boolean(const Value& v, const std::string& field) const {
+    if (!v.isBool()) wrongType(v, field, "true or false");
+    return v.asBool();
+  }
+
+  // A number that fits a float.
+  float number(const Value& v, const std::string& field) const {
+    if (!v.isNumber()) wrongType(v, field, "a number");
+    const double d = v.asNumber();
+    if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<float>::max())
+      fail(v.location(), quoted(field) + " must be a finite number (at most 3.4e38 in magnitude), got " + num(d));
+    return static_cast<float>(d);
+  }
+
+  float numberIn(const Value& v, const std::string& field, float lo, float hi) const {
+    const float x = number(v, field);
+    if (!(x >= lo && x <= hi))
+      fail(v.location(), quoted(field) + " must be in [" + num(lo) + "," + num(hi) + "], got " + num(v.asNumber()));
+    return x;
+  }
+
+  float positive(const Value& v, const std::string& field) const {
+    const float x = number(v, field);
+    if (!(x > 0.0f)) fail(v.location(), quoted(field) + " must be > 0, got " + num(v.asNumber()));
+    return x;
+  }
+
+  float nonNegative(const Value& v, const std::string& field) const {
+    const float x = number(v, field);
+    if (!(x >= 0.0f)) fail(v.location(), quoted(field) + " must be >= 0, got " + num(v.asNumber()));
+    return x;
+  }
+
+  int integer(const Value& v, const std::string& field, int lo, int hi) const {
+    if (!v.isNumber()) wrongType(v, field, "an integer");
+    const double d = v.asNumber();
+    if (std::floor(d) != d) fail(v.location(), quoted(field) + " must be an integer, got " + num(d));
+    if (d < lo || d > hi)
+      fail(v.location(), quoted(field) + " must be in [" + std::to_string(lo) + "," +
+                             std::to_string(hi) + "], got " + num(d));
+    return static_cast<int>(d);
+  }
+
+  // An array of n numbers.
+  std::vector<float> numbers(const Value& v, const std::string& field, std::size_t n) const {
+    const std::string expected = "an array of " + std::to_string(n) + " numbers";
+    if (!v.isArray()) wrongType(v, field, expected);
+    if (v.items().size() != n)
+      fail(v.location(), quoted(field) + " must be " + expected + ", got an array of " +
+                             std::to_string(v.items().size()));
+    std::vector<float> out;
+    for (std::size_t i = 0; i < n; ++i)
+      out.push_back(number(v.items()[i], field + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  glm::vec3 vec3(const Value& v, const std::string& field) const {
+    const std::vector<float> a = numbers(v, field, 3);
+    return glm::vec3(a[0], a[1], a[2]);
+  }
+
+  glm::vec3 nonZeroVec3(const Value& v, const std::string& field) const {
+    const glm::vec3 a = vec3(v, field);
+    if (a == glm::vec3(0.0f)) fail(v.location(), quoted(field) + " must not be the zero vector");
+    return a;
+  }
+
+  // An RGB colour with channels in [0,1].
+  glm::vec3 color(const Value& v, const std::string& field) const {
+    vec3(v, field);  // shape and type
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i)
+      c[i] = numberIn(v.items()[i], field + "[" + std::to_string(i) + "]", 0.0f, 1.0f);
+    return c;
+  }
+
+  // A light colour: channels >= 0 (lights may be brighter than white).
+  glm::vec3 nonNegativeVec3(const Value& v, const std::string& field) const {
+    vec3(v, field);
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i)
+      c[i] = nonNegative(v.items()[i], field + "[" + std::to_string(i) + "]");
+    return c;
+  }
+
+  // --- camera ----------------------------------------------------------------------------
+
+  Camera camera(const Value& v) const {
+    expectObject(v, "camera");
+    checkKeys(v, {"position", "target", "up", "fovy", "near", "far", "theta", "phi", "dist"},
+              "\"camera\"");
+    Camera cam;
+    if (const Value* t = v.find("target")) cam.target = vec3(*t, "target");
+    const Member* position = v.findMember("position");
+    const Member* spherical = nullptr;
+    for (const char* key : {"theta", "phi", "dist"})
+      if (const Member* m = v.findMember(key); m && (!spherical || before(m->keyLocation, spherical->keyLocation)))
+        spherical = m;
+    if (position && spherical)
+      fail(spherical->keyLocation, "camera " + quoted(spherical->key) +
+                                       " cannot be combined with \"position\"; give either "
+                                       "\"position\" or \"theta\"/\"phi\"/\"dist\"");
+    if (spherical) {
+      // SPEC §4's defaults: θ = π/4, φ = asin(1/√3), dist = 5√3, i.e. (5,5,5) about the origin.
+      float theta = kPi / 4.0f, phi = std::asin(1.0f / std::sqrt(3.0f)),
+            dist = 5.0f * std::sqrt(3.0f);
+      if (const Value* x = v.find("theta")) theta = number(*x, "theta");
+      if (const Value* x = v.find("phi")) phi = number(*x, "phi");
+      if (const Value* x = v.find("dist")) dist = positive(*x, "dist");
+      const glm::vec3 target = cam.target;
+      cam = Camera::spherical(theta, phi, dist, target);
+    } else if (position) {
+      cam.position = vec3(position->value, "position");
+    }
+    if (const Value* x = v.find("fovy")) {
+      cam.fovy = number(*x, "fovy");
+      if (!(cam.fovy > 0.0f && cam.fovy < 180.0f))
+        fail(x->location(), "\"fovy\" must be in (0,180) degrees, got " + num(x->asNumber()));
+    }
+    if (const Value* x = v.find("near")) cam.near = positive(*x, "near");
+    if (const Value* x = v.find("far")) cam.far = number(*x, "far");
+    if (!(cam.far > cam.near)) {
+      const Value* at = v.find("far") ? v.find("far") : v.find("near");
+      fail(at->location(), "\"far\" (" + num(cam.far) + ") must be greater than \"near\" (" +
+                               num(cam.near) + ")");
+    }
+    const Value* up = v.find("up");
+    if (up) cam.up = nonZeroVec3(*up, "up");
+    const glm::vec3 view = cam.target - cam.position;
+    if (glm::length(view) < 1e-6f) {
+      const Value* at = position ? &position->value : v.find("target");
+      fail(at ? at->location() : v.location(), "camera \"position\" must differ from \"target\"");
+    }
+    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(cam.up))) < 1e-6f) {
+      if (up) fail(up->location(), "\"up\" must not be parallel to the viewing direction");
+      fail(position ? position->value.location() : v.location(),
+           "the camera looks straight along \"up\" (0,0,1); give another \"up\"");
+    }
+    return cam;
+  }
+
+  static bool before(Location a, Location b) {
+    return a.line < b.line || (a.line == b.line && a.column < b.column);
+  }
+
+  // --- lights ----------------------------------------------------------------------------
+
+  std::vector<PointLight> lights(const Value& v) const {
+    expectArray(v, "lights");
+    std::vector<PointLight> out;
+    for (std::size_t i = 0; i < v.items().size(); ++i) {
+      const Value& l = expectObject(v.items()[i], "lights[" + std::to_string(i) + "]");
+      checkKeys(l, {"position", "ambient", "diffuse", "specular", "intensity"}, "a light");
+      PointLight light;
+      if (const Value* x = l.find("position")) light.position = vec3(*x, "position");
+      if (const Value* x = l.find("ambient")) light.ambient = nonNegativeVec3(*x, "ambient");
+      if (const Value* x = l.find("diffuse")) light.diffuse = nonNegativeVec3(*x, "diffuse");
+      if (const Value* x = l.find("specular")) light.specular = nonNegativeVec3(*x, "specular");
+      if (const Value* x = l.find("intensity")) {
+        const float k = nonNegative(*x, "intensity");
+        light.ambient *= k;
+        light.diffuse *= k;
+        light.specular *= k;
+      }
+      out.push_back(light);
+    }
+    return out;
+  }
+
+  // --- model, raytrace -------------------------------------------------------------------
+
+  Model model(const Value& v) const {
+    const std::string& s = string(v, "model");
+    static const Model values[] = {Model::Course, Model::OpenGL, Model::Phong, Model::BlinnPhong};
+    for (std::size_t i = 0; i < kModels.size(); ++i)
+      if (s == kModels[i]) return values[i];
+    fail(v.location(), "unknown model " + quoted(s) + "; expected one of: " + joinNames(kModels));
+  }
+
+  RaytraceSettings raytrace(const Value& v) const {
+    expectObject(v, "raytrace");
+    checkKeys(v, {"shadows", "depth", "samples"}, "\"raytrace\"");
+    RaytraceSettings r;
+    if (const Value* x = v.find("shadows")) r.shadows = boolean(*x, "shadows");
+    if (const Value* x = v.find("depth")) r.depth = integer(*x, "depth", 0, kMaxDepth);
+    if (const Value* x = v.find("samples")) r.samples = integer(*x, "samples", 1, kMaxSamples);
+    return r;
+  }
+
+  // --- materials -------------------------------------------------------------------------
+
+  Material material(const Value& v) const {
+    expectObject(v, "material");
+    checkKeys(v, {"color", "ambi", "diff", "spec", "shine", "alpha", "reflection", "transparency", "ior"},
+              "\"material\"");
+    Material m;
+    if (const Value* x = v.find("color")) m.color = color(*x, "color");
+    if (const Value* x = v.find("ambi")) m.ambi = numberIn(*x, "ambi", 0.0f, 1.0f);
+    if (const Value* x = v.find("diff")) m.diff = numberIn(*x, "diff", 0.0f, 1.0f);
+    if (const Value* x = v.find("spec")) m.spec = numberIn(*x, "spec", 0.0f, 1.0f);
+    if (const Value* x = v.find("shine")) m.shine = numberIn(*x, "shine", 0.0f, 1.0f);
+    if (const Value* x = v.find("alpha")) m.alpha = numberIn(*x, "alpha", 0.0f, 1.0f);
+    if (const Value* x = v.find("reflection")) m.reflection = numberIn(*x, "reflection", 0.0f, 1.0f);
+    if (const Value* x = v.find("transparency"))
+      m.transparency = numberIn(*x, "transparency", 0.0f, 1.0f);
+    if (const Value* x = v.find("ior")) m.ior = positive(*x, "ior");
+    return m;
+  }
+
+  // --- transforms ------------------------------------------------------------------------
+
+  // A transform: one object {translate, rotate, scale | matrix} = T * R * S, or an array of
+  // single-step objects applied in order (M = step_n * ... * step_1).
+  glm::mat4 transform(const Value& v) const {
+    if (v.isObject()) return transformObject(v, false);
+    if (!v.isArray()) wrongType(v, "transform", "an object or an array of objects");
+    glm::mat4 m(1.0f);
+    for (std::size_t i = 0; i < v.items().size(); ++i) {
+      const Value& step = expectObject(v.items()[i], "transform[" + std::to_string(i) + "]");
+      m = transformObject(step, true) * m;
+    }
+    return m;
+  }
+
+  glm::mat4 transformObject(const Value& v, bool singleStep) const {
+    checkKeys(v, {"translate", "rotate", "scale", "matrix"}, "\"transform\"");
+    int steps = 0;
+    for (const Member& mb : v.members()) steps += mb.key != "comment";
+    if (singleStep && steps != 1)
+      fail(v.location(), "each step of a \"transform\" array must have exactly one of: translate, "
+                         "rotate, scale, matrix; got " + std::to_string(steps));
+    if (const Member* mx = v.findMember("matrix")) {
+      if (steps > 1)
+        fail(mx->keyLocation, "\"matrix\" cannot be combined with \"translate\", \"rotate\" or "
+                              "\"scale\" in one transform object");
+      return matrix(mx->value);
+    }
+    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    if (const Value* x = v.find("translate")) t = translation(vec3(*x, "translate"));
+    if (const Value* x = v.find("rotate")) r = rotate(*x);
+    if (const Value* x = v.find("scale")) s = scale(*x);
+    return t * r * s;
+  }
+
+  glm::mat4 rotate(const Value& v) const {
+    float angle = 0.0f;
+    glm::vec3 axis(0.0f, 0.0f, 1.0f);
+    if (v.isArray()) {
+      if (v.items().size() != 4)
+        fail(v.location(), "\"rotate\" must be an object {\"angle\", \"axis\"} or an array "
+                           "[angle, ax, ay, az] of 4 numbers, got an array of " +
+                               std::to_string(v.items().size()));
+      const std::vector<float> a = numbers(v, "rotate", 4);
+      angle = a[0];
+      axis = glm::vec3(a[1], a[2], a[3]);
+      if (axis == glm::vec3(0.0f)) fail(v.location(), "\"rotate\" axis must not be the zero vector");
+    } else if (v.isObject()) {
+      checkKeys(v, {"angle", "axis"}, "\"rotate\"");
+      const Value* a = v.find("angle");
+      if (!a) fail(v.location(), "\"rotate\" needs an \"angle\" (degrees)");
+      angle = number(*a, "angle");
+      if (const Value* x = v.find("axis")) axis = nonZeroVec3(*x, "axis");
+    } else {
+      wrongType(v, "rotate", "an object {\"angle\", \"axis\"} or an array [angle, ax, ay, az]");
+    }
+    return rotation(angle, glm::normalize(axis));
+  }
+
+  glm::mat4 scale(const Value& v) const {
+    glm::vec3 s;
+    if (v.isNumber()) {
+      s = glm::vec3(number(v, "scale"));
+    } else if (v.isArray()) {
+      s = vec3(v, "scale");
+    } else {
+      wrongType(v, "scale", "a number or an array of 3 numbers");
+    }
+    if (s.x == 0.0f || s.y == 0.0f || s.z == 0.0f)
+      fail(v.location(), "\"scale\" must not be zero (in any component)");
+    return scaling(s);
+  }
+
+  // 16 numbers, row-major as written; the last row must be 0 0 0 1.
+  glm::mat4 matrix(const Value& v) const {
+    const std::vector<float> a = numbers(v, "matrix", 16);
+    if (a[12] != 0.0f || a[13] != 0.0f || a[14] != 0.0f || a[15] != 1.0f)
+      fail(v.location(), "\"matrix\" must be affine: its last row must be 0, 0, 0, 1");
+    glm::mat4 m(1.0f);
+    for (int row = 0; row < 4; ++row)
+      for (int col = 0; col < 4; ++col) m[col][row] = a[static_cast<std::size_t>(row * 4 + col)];
+    const float det = glm::determinant(glm::mat3(m));
+    if (!(std::fabs(det) > 1e-12f) || !std::isfinite(det))
+      fail(v.location(), "\"matrix\" must be invertible (its 3x3 part has determinant 0)");
+    return m;
+  }
+
+  // --- objects ---------------------------------------------------------------------------
+
+  Object object(const Value& v, const std::string& field) const {
+    expectObject(v, field);
+    const Value* shapeValue = v.find("shape");
+    if (!shapeValue)
+      fail(v.location(), "object has no \"shape\"; expected one of: " + joinNames(kShapes));
+    const std::string& shape = string(*shapeValue, "shape");
+    bool known = false;
+    for (const char* s : kShapes) known = known || shape == s;
+    if (!known)
+      fail(shapeValue->location(), "unknown shape " + quoted(shape) + "; expected one of: " + joinNames(kShapes));
+
+    std::vector<const char*> keys = {"shape", "name", "material", "transform"};
+    const auto add = [&keys](std::initializer_list<const char*> more) {
+      keys.insert(keys.end(), more.begin(), more.end());
+    };
+    if (shape == "sphere") add({"center", "radius", "resolution"});
+    else if (shape == "cube" || shape == "plane") add({"center", "size", "resolution"});
+    else if (shape == "cylinder" || shape == "cone") add({"center", "radius", "height", "resolution"});
+    else if (shape == "torus") add({"center", "major", "minor", "resolution"});
+    else if (shape == "mesh") add({"file"});
+    checkKeys(v, keys, "a " + shape + " object");
+
+    Object obj;
+    obj.name = shape;  // as Object::sphere and Object::meshObject name theirs
+    if (const Value* x = v.find("name")) obj.name = string(*x, "name");
+    if (const Value* x = v.find("material")) obj.material = material(*x);
+    glm::mat4 placement(1.0f);
+    if (const Value* x = v.find("transform")) placement = transform(*x);
+
+    glm::vec3 center(0.0f);
+    if (const Value* x = v.find("center")) center = vec3(*x, "center");
+    const auto get = [&](const char* key, float fallback) {
+      const Value* x = v.find(key);
+      return x ? positive(*x, key) : fallback;
+    };
+    const bool round = shape != "cube" && shape != "plane";
+    const int defaultResolution = round ? 32 : 1;
+    const Value* resolutionValue = v.find("resolution");
+    const int resolution = resolutionValue ? integer(*resolutionValue, "resolution", round ? 3 : 1, kMaxResolution)
+                                           : defaultResolution;
+    obj.kind = Object::Kind::Mesh;
+    obj.worldFromObject = placement * translation(center);
+
+    if (shape == "sphere") {
+      const float radius = get("radius", 1.0f);
+      if (resolutionValue) {
+        obj.mesh = makeSphere(radius, resolution);
+      } else {
+        // Exact sphere: the unit sphere mapped by worldFromObject (SPEC §8).
+        obj.kind = Object::Kind::Sphere;
+        obj.worldFromObject = obj.worldFromObject * scaling(glm::vec3(radius));
+      }
+    } else if (shape == "cube") {
+      obj.mesh = makeCube(get("size", 1.0f), resolution);
+    } else if (shape == "plane") {
+      obj.mesh = makePlane(get("size", 10.0f), resolution);
+    } else if (shape == "cylinder") {
+      const float radius = get("radius", 1.0f);
+      obj.mesh = makeCylinder(radius, get("height", 2.0f), resolution);
+    } else if (shape == "cone") {
+      const float radius = get("radius", 1.0f);
+      obj.mesh = makeCone(radius, get("height", 2.0f), resolution);
+    } else if (shape == "torus") {
+      const float major = get("major", 1.0f);
+      const float minor = get("minor", 0.25f);
+      if (!(minor < major)) {
+        const Value* at = v.find("minor") ? v.find("minor") : v.find("major");
+        fail(at->location(), "\"minor\" (" + num(minor) + ") must be smaller than \"major\" (" +
+                                 num(major) + ")");
+      }
+      obj.mesh = makeTorus(major, minor, resolution);
+    } else {  // mesh
+      obj.worldFromObject = placement;
+      const Value* file = v.find("file");
+      if (!file) fail(v.location(), "a mesh object needs a \"file\"");
+      obj.mesh = meshFile(*file);
+    }
+    return obj;
+  }
+
+  Mesh meshFile(const Value& v) const {
+    const std::string& file = string(v, "file");
+    if (file.empty()) fail(v.location(), "\"file\" must not be empty");
+    const std::filesystem::path given(file);
+    const std::string resolved =
+        given.is_absolute() ? file : (std::filesystem::path(baseDir_) / given).string();
+    try {
+      return loadMesh(resolved);
+    } catch (const InputError& e) {
+      // loadMesh says `resolved: reason`; keep the reason only.
+      std::string reason = e.what();
+      const std::string prefix = resolved + ": ";
+      if (reason.compare(0, prefix.size(), prefix) == 0) reason.erase(0, prefix.size());
+      fail(v.location(), "cannot load mesh " + quoted(file) + ": " + reason);
+    }
+  }
+};
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& name, const std::string& baseDir) {
+  const Value root = json::parse(text, name);
+  return SceneReader(name, baseDir.empty() ? "." : baseDir).read(root);
+}
+
+Scene loadScene(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path + ": cannot read file: " + std::strerror(errno));
+  std::string text;
+  std::array<char, 65536> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) text.append(buf.data(), n);
+  const bool failed = std::ferror(f) != 0;
+  const int err = errno;
+  std::fclose(f);
+  if (failed) throw InputError(path + ": cannot read file: " + std::strerror(err));
+  std::string baseDir = std::filesystem::path(path).parent_path().string();
+  return parseScene(text, path, baseDir.empty() ? "." : baseDir);
+}
+
+}  // namespace illum

@@ -1,0 +1,222 @@
+// Building the Embree scene and recovering shading points from hits.
+
+#include "embree_scene.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "illum/transform.h"
+
+namespace illum::rt {
+namespace {
+
+void embreeError(void*, RTCError code, const char* str) {
+  // Embree reports through this callback (C code: no exception may cross it); the error
+  // is checked with rtcGetDeviceError after the build.
+  std::fprintf(stderr, "illum: embree error %d: %s\n", static_cast<int>(code), str ? str : "");
+}
+
+// Ray/unit-sphere intersection in object space, in double precision. Returns the nearest
+// root in (tnear, tfar], or a negative value if none. The ray is o + t d with d not unit.
+double unitSphereHit(const glm::dvec3& o, const glm::dvec3& d, double tnear, double tfar) {
+  const double a = glm::dot(d, d);
+  const double b = glm::dot(o, d);
+  // Discriminant as |d|²(1 - |o⊥|²) with o⊥ the part of o across d: far less cancellation
+  // than b² - a(|o|² - 1) when the sphere is small and far away.
+  const glm::dvec3 perp = o - (b / a) * d;
+  const double disc = a * (1.0 - glm::dot(perp, perp));
+  if (disc < 0.0) return -1.0;
+  const double s = std::sqrt(disc);
+  // Stable roots: q = -(b + sign(b) s), t0 = q / a, t1 = c / q.
+  const double c = glm::dot(o, o) - 1.0;
+  const double q = -(b + (b >= 0.0 ? s : -s));
+  double t0 = q / a, t1 = q != 0.0 ? c / q : t0;
+  if (t0 > t1) std::swap(t0, t1);
+  if (t0 > tnear && t0 <= tfar) return t0;
+  if (t1 > tnear && t1 <= tfar) return t1;
+  return -1.0;
+}
+
+}  // namespace
+
+EmbreeScene::EmbreeScene(const Scene& scene) {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw std::runtime_error("cannot create the Embree device");
+  rtcSetDeviceErrorFunction(device_, embreeError, nullptr);
+  scene_ = rtcNewScene(device_);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
+
+  for (unsigned i = 0; i < scene.objects.size(); ++i) {
+    const Object& obj = scene.objects[i];
+    const glm::mat4& M = obj.worldFromObject;
+    if (obj.kind == Object::Kind::Sphere) {
+      SphereGeom s;
+      const glm::dmat4 Md(M);
+      s.objectFromWorld = glm::inverse(Md);
+      s.normalFromObject = glm::transpose(glm::inverse(glm::dmat3(Md)));
+      // Bounds of an ellipsoid: centre ± the norm of each row of the 3x3 block.
+      const glm::vec3 c(M[3]);
+      glm::vec3 ext;
+      for (int r = 0; r < 3; ++r)
+        ext[r] = std::sqrt(M[0][r] * M[0][r] + M[1][r] * M[1][r] + M[2][r] * M[2][r]);
+      s.boundsLo = c - ext * 1.0001f;
+      s.boundsHi = c + ext * 1.0001f;
+      s.object = i;
+      spheres_.push_back(s);
+      continue;
+    }
+    if (obj.mesh.triangles.empty()) continue;
+    Mesh world = transformed(obj.mesh, M);
+    world.computeNormalsIfMissing();
+    MeshGeom g;
+    g.positions = std::move(world.positions);
+    g.normals = std::move(world.normals);
+    g.triangles = std::move(world.triangles);
+    g.object = i;
+    meshes_.push_back(std::move(g));
+  }
+
+  meshOfGeom_.clear();
+  for (std::size_t k = 0; k < meshes_.size(); ++k) {
+    MeshGeom& g = meshes_[k];
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // Embree reads vertices with 16-byte loads: pad the buffer by one element.
+    g.positions.push_back(glm::vec3(0.0f));
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                               g.positions.data(), 0, sizeof(glm::vec3), g.positions.size() - 1);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                               g.triangles.data(), 0, sizeof(glm::uvec3), g.triangles.size());
+    rtcCommitGeometry(geom);
+    const unsigned id = rtcAttachGeometry(scene_, geom);
+    rtcReleaseGeometry(geom);
+    if (meshOfGeom_.size() <= id) meshOfGeom_.resize(id + 1, -1);
+    meshOfGeom_[id] = static_cast<int>(k);
+  }
+  if (!spheres_.empty()) {
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(spheres_.size()));
+    rtcSetGeometryUserData(geom, this);
+    rtcSetGeometryBoundsFunction(geom, sphereBounds, this);
+    rtcSetGeometryIntersectFunction(geom, sphereIntersect);
+    rtcSetGeometryOccludedFunction(geom, sphereOccluded);
+    rtcCommitGeometry(geom);
+    sphereGeomID_ = rtcAttachGeometry(scene_, geom);
+    rtcReleaseGeometry(geom);
+    if (meshOfGeom_.size() <= sphereGeomID_) meshOfGeom_.resize(sphereGeomID_ + 1, -1);
+  }
+  rtcCommitScene(scene_);
+  if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
+    throw std::runtime_error("building the Embree scene failed (out of memory?)");
+}
+
+EmbreeScene::~EmbreeScene() {
+  if (scene_) rtcReleaseScene(scene_);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+void EmbreeScene::sphereBounds(const RTCBoundsFunctionArguments* args) {
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const SphereGeom& s = self->spheres_[args->primID];
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = s.boundsLo.x; b->lower_y = s.boundsLo.y; b->lower_z = s.boundsLo.z;
+  b->upper_x = s.boundsHi.x; b->upper_y = s.boundsHi.y; b->upper_z = s.boundsHi.z;
+}
+
+void EmbreeScene::sphereIntersect(const RTCIntersectFunctionNArguments* args) {
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const SphereGeom& s = self->spheres_[args->primID];
+  RTCRayHitN* rh = args->rayhit;
+  RTCRayN* ray = RTCRayHitN_RayN(rh, args->N);
+  RTCHitN* hit = RTCRayHitN_HitN(rh, args->N);
+  for (unsigned k = 0; k < args->N; ++k) {
+    if (!args->valid[k]) continue;
+    const glm::dvec3 o(RTCRayN_org_x(ray, args->N, k), RTCRayN_org_y(ray, args->N, k),
+                       RTCRayN_org_z(ray, args->N, k));
+    const glm::dvec3 d(RTCRayN_dir_x(ray, args->N, k), RTCRayN_dir_y(ray, args->N, k),
+                       RTCRayN_dir_z(ray, args->N, k));
+    const glm::dvec3 oo = glm::dvec3(s.objectFromWorld * glm::dvec4(o, 1.0));
+    const glm::dvec3 od = glm::dmat3(s.objectFromWorld) * d;
+    const double t = unitSphereHit(oo, od, RTCRayN_tnear(ray, args->N, k),
+                                   RTCRayN_tfar(ray, args->N, k));
+    if (t < 0.0) continue;
+    const glm::dvec3 n = glm::normalize(s.normalFromObject * (oo + t * od));
+    RTCRayN_tfar(ray, args->N, k) = static_cast<float>(t);
+    RTCHitN_Ng_x(hit, args->N, k) = static_cast<float>(n.x);
+    RTCHitN_Ng_y(hit, args->N, k) = static_cast<float>(n.y);
+    RTCHitN_Ng_z(hit, args->N, k) = static_cast<float>(n.z);
+    RTCHitN_u(hit, args->N, k) = 0.0f;
+    RTCHitN_v(hit, args->N, k) = 0.0f;
+    RTCHitN_primID(hit, args->N, k) = args->primID;
+    RTCHitN_geomID(hit, args->N, k) = args->geomID;
+    RTCHitN_instID(hit, args->N, k, 0) = args->context->instID[0];
+  }
+}
+
+void EmbreeScene::sphereOccluded(const RTCOccludedFunctionNArguments* args) {
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const SphereGeom& s = self->spheres_[args->primID];
+  RTCRayN* ray = args->ray;
+  for (unsigned k = 0; k < args->N; ++k) {
+    if (!args->valid[k]) continue;
+    const glm::dvec3 o(RTCRayN_org_x(ray, args->N, k), RTCRayN_org_y(ray, args->N, k),
+                       RTCRayN_org_z(ray, args->N, k));
+    const glm::dvec3 d(RTCRayN_dir_x(ray, args->N, k), RTCRayN_dir_y(ray, args->N, k),
+                       RTCRayN_dir_z(ray, args->N, k));
+    const glm::dvec3 oo = glm::dvec3(s.objectFromWorld * glm::dvec4(o, 1.0));
+    const glm::dvec3 od = glm::dmat3(s.objectFromWorld) * d;
+    if (unitSphereHit(oo, od, RTCRayN_tnear(ray, args->N, k), RTCRayN_tfar(ray, args->N, k)) >= 0.0)
+      RTCRayN_tfar(ray, args->N, k) = -std::numeric_limits<float>::infinity();
+  }
+}
+
+SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
+  SurfaceHit h;
+  h.t = rh.ray.tfar;
+  if (rh.hit.geomID == sphereGeomID_) {
+    const SphereGeom& s = spheres_[rh.hit.primID];
+    h.object = s.object;
+    h.position = glm::vec3(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z) +
+                 rh.ray.tfar * glm::vec3(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+    h.normal = glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+    return h;
+  }
+  const MeshGeom& g = meshes_[meshOfGeom_[rh.hit.geomID]];
+  const glm::uvec3 tri = g.triangles[rh.hit.primID];
+  const float u = rh.hit.u, v = rh.hit.v, w = 1.0f - u - v;
+  h.object = g.object;
+  // Barycentric interpolation (Embree: p = w·p0 + u·p1 + v·p2) of the vertex normals, then
+  // normalisation: what OpenGL's perspective-correct varyings + normalize() give.
+  h.position = w * g.positions[tri.x] + u * g.positions[tri.y] + v * g.positions[tri.z];
+  const glm::vec3 n = w * g.normals[tri.x] + u * g.normals[tri.y] + v * g.normals[tri.z];
+  const float len = glm::length(n);
+  h.normal = len > 0.0f ? n / len
+                        : glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+  return h;
+}
+
+bool EmbreeScene::intersect(const Ray& ray, float tnear, float tfar, SurfaceHit& hit) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = ray.origin.x; rh.ray.org_y = ray.origin.y; rh.ray.org_z = ray.origin.z;
+  rh.ray.dir_x = ray.direction.x; rh.ray.dir_y = ray.direction.y; rh.ray.dir_z = ray.direction.z;
+  rh.ray.tnear = tnear;
+  rh.ray.tfar = tfar;
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit = surface(rh);
+  return true;
+}
+
+}  // namespace illum::rt
