@@ -1,1 +1,21 @@
-# benchmarks
+# Benchmarks and the POV-Ray comparison (docs/performance.md).
+# The top-level CMakeLists adds this folder when Google Benchmark is found.
+#
+#   scene_to_pov  illum scene file -> equivalent POV-Ray 3.7 scene
+#   image_diff    per-pixel agreement of two PNGs
+#   illum_bench   Google Benchmark: illum::render of the bench scenes at 1920x1080, BVH build
+#
+# bench/compare_povray.sh BUILD_DIR runs the side-by-side comparison with hyperfine.
+
+add_executable(scene_to_pov scene_to_pov.cpp)
+target_link_libraries(scene_to_pov PRIVATE illum::core)
+
+add_executable(image_diff image_diff.cpp)
+target_link_libraries(image_diff PRIVATE illum::core)
+
+if(TARGET benchmark::benchmark)
+  add_executable(illum_bench render_bench.cpp)
+  target_link_libraries(illum_bench PRIVATE illum::core benchmark::benchmark Threads::Threads)
+  target_compile_definitions(illum_bench PRIVATE
+    ILLUM_BENCH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+endif()

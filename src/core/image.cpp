@@ -72,7 +72,7 @@ void writePng(const Image8& img, const std::string& path) {
     std::remove(tmp.c_str());
     throw InputError(path + ": cannot write file: " + std::strerror(errno));
   }
-  stbi_write_png_compression_level = 6;
+  stbi_write_png_compression_level = 1;
   PngSink sink{f};
   const int ok = stbi_write_png_to_func(writeCallback, &sink, img.width, img.height, 3,
                                         img.rgb.data(), img.width * 3);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 namespace illum {
 namespace {
@@ -16,23 +17,35 @@ constexpr float kPi = 3.14159265358979323846f;
 // normal is ∂p/∂u × ∂p/∂v.
 template <class F>
 void addGrid(Mesh& m, int nu, int nv, F f) {
-  const unsigned base = static_cast<unsigned>(m.positions.size());
-  for (int j = 0; j <= nv; ++j)
+  const std::size_t base = m.positions.size();
+  const std::size_t row = static_cast<std::size_t>(nu + 1);
+  const std::size_t nVerts = row * static_cast<std::size_t>(nv + 1);
+  const std::size_t tBase = m.triangles.size();
+  m.positions.resize(base + nVerts);
+  m.normals.resize(base + nVerts);
+  m.uvs.resize(base + nVerts);
+  m.triangles.resize(tBase + 2 * static_cast<std::size_t>(nu) * nv);
+  // Rows are independent: fill them in parallel (a million-triangle primitive is common in
+  // benchmarks and should not cost more than its BVH).
+  tbb::parallel_for(0, nv + 1, [&](int j) {
     for (int i = 0; i <= nu; ++i) {
       const float u = static_cast<float>(i) / nu, v = static_cast<float>(j) / nv;
       glm::vec3 p, n;
       f(u, v, p, n);
-      m.positions.push_back(p);
-      m.normals.push_back(glm::normalize(n));
-      m.uvs.emplace_back(u, v);
+      const std::size_t k = base + j * row + i;
+      m.positions[k] = p;
+      m.normals[k] = glm::normalize(n);
+      m.uvs[k] = glm::vec2(u, v);
     }
-  const unsigned row = static_cast<unsigned>(nu + 1);
-  for (int j = 0; j < nv; ++j)
+    if (j == nv) return;
     for (int i = 0; i < nu; ++i) {
-      const unsigned a = base + j * row + i, b = a + 1, c = a + row, d = c + 1;
-      m.triangles.emplace_back(a, b, d);
-      m.triangles.emplace_back(a, d, c);
+      const unsigned a = static_cast<unsigned>(base + j * row + i), b = a + 1;
+      const unsigned c = static_cast<unsigned>(a + row), d = c + 1;
+      const std::size_t t = tBase + 2 * (static_cast<std::size_t>(j) * nu + i);
+      m.triangles[t] = glm::uvec3(a, b, d);
+      m.triangles[t + 1] = glm::uvec3(a, d, c);
     }
+  });
 }
 
 // A flat disc of radius r at height z facing +z (up) or -z.

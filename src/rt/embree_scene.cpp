@@ -12,6 +12,9 @@
 
 #include "illum/transform.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace illum::rt {
 namespace {
 
@@ -42,6 +45,40 @@ double unitSphereHit(const glm::dvec3& o, const glm::dvec3& d, double tnear, dou
   return -1.0;
 }
 
+// The mesh in world space: positions by M, normals by its inverse transpose (as OpenGL's
+// normal matrix), in parallel; one padding vertex for Embree's 16-byte loads.
+MeshGeom worldMesh(const Mesh& mesh, const glm::mat4& M, unsigned object) {
+  MeshGeom g;
+  g.object = object;
+  const std::size_t n = mesh.positions.size();
+  g.positions.resize(n + 1, glm::vec3(0.0f));
+  g.triangles = mesh.triangles;
+  const bool mirrored = glm::determinant(glm::mat3(M)) < 0.0f;
+  if (mirrored)
+    for (glm::uvec3& t : g.triangles) std::swap(t.y, t.z);
+  const bool hasNormals = mesh.normals.size() == n;
+  if (hasNormals) g.normals.resize(n);
+  const glm::mat3 nm = normalMatrix(M);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                        g.positions[k] = glm::vec3(M * glm::vec4(mesh.positions[k], 1.0f));
+                        if (!hasNormals) continue;
+                        const glm::vec3 t = nm * mesh.normals[k];
+                        const float l = glm::length(t);
+                        g.normals[k] = l > 0.0f ? t / l : mesh.normals[k];
+                      }
+                    });
+  if (!hasNormals) {
+    Mesh tmp;
+    tmp.positions.assign(g.positions.begin(), g.positions.end() - 1);
+    tmp.triangles = g.triangles;
+    tmp.computeNormalsIfMissing();
+    g.normals = std::move(tmp.normals);
+  }
+  return g;
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(const Scene& scene) {
@@ -49,7 +86,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
   if (!device_) throw std::runtime_error("cannot create the Embree device");
   rtcSetDeviceErrorFunction(device_, embreeError, nullptr);
   scene_ = rtcNewScene(device_);
-  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_LOW);
 
   for (unsigned i = 0; i < scene.objects.size(); ++i) {
     const Object& obj = scene.objects[i];
@@ -71,22 +108,14 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
       continue;
     }
     if (obj.mesh.triangles.empty()) continue;
-    Mesh world = transformed(obj.mesh, M);
-    world.computeNormalsIfMissing();
-    MeshGeom g;
-    g.positions = std::move(world.positions);
-    g.normals = std::move(world.normals);
-    g.triangles = std::move(world.triangles);
-    g.object = i;
-    meshes_.push_back(std::move(g));
+    meshes_.push_back(worldMesh(obj.mesh, M, i));
   }
 
   meshOfGeom_.clear();
   for (std::size_t k = 0; k < meshes_.size(); ++k) {
     MeshGeom& g = meshes_[k];
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // Embree reads vertices with 16-byte loads: pad the buffer by one element.
-    g.positions.push_back(glm::vec3(0.0f));
+    // The buffer holds one padding vertex (Embree reads vertices with 16-byte loads).
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                g.positions.data(), 0, sizeof(glm::vec3), g.positions.size() - 1);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
@@ -197,6 +226,43 @@ SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
   h.normal = len > 0.0f ? n / len
                         : glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
   return h;
+}
+
+void EmbreeScene::intersect8(const Ray* rays, const float* tnear, const float* tfar,
+                             const int* valid, SurfaceHit* hits, bool* found) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(32) RTCRayHit8 rh;
+  alignas(32) int v[8];
+  for (int k = 0; k < 8; ++k) {
+    v[k] = valid[k] ? -1 : 0;
+    const Ray& r = rays[k];
+    rh.ray.org_x[k] = r.origin.x; rh.ray.org_y[k] = r.origin.y; rh.ray.org_z[k] = r.origin.z;
+    rh.ray.dir_x[k] = r.direction.x; rh.ray.dir_y[k] = r.direction.y; rh.ray.dir_z[k] = r.direction.z;
+    rh.ray.tnear[k] = tnear[k];
+    rh.ray.tfar[k] = tfar[k];
+    rh.ray.time[k] = 0.0f;
+    rh.ray.mask[k] = 0xFFFFFFFFu;
+    rh.ray.id[k] = static_cast<unsigned>(k);
+    rh.ray.flags[k] = 0;
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect8(v, scene_, &ctx, &rh);
+  for (int k = 0; k < 8; ++k) {
+    found[k] = valid[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    if (!found[k]) continue;
+    RTCRayHit one;
+    one.ray.org_x = rh.ray.org_x[k]; one.ray.org_y = rh.ray.org_y[k]; one.ray.org_z = rh.ray.org_z[k];
+    one.ray.dir_x = rh.ray.dir_x[k]; one.ray.dir_y = rh.ray.dir_y[k]; one.ray.dir_z = rh.ray.dir_z[k];
+    one.ray.tfar = rh.ray.tfar[k];
+    one.hit.Ng_x = rh.hit.Ng_x[k]; one.hit.Ng_y = rh.hit.Ng_y[k]; one.hit.Ng_z = rh.hit.Ng_z[k];
+    one.hit.u = rh.hit.u[k]; one.hit.v = rh.hit.v[k];
+    one.hit.primID = rh.hit.primID[k];
+    one.hit.geomID = rh.hit.geomID[k];
+    hits[k] = surface(one);
+  }
 }
 
 bool EmbreeScene::intersect(const Ray& ray, float tnear, float tfar, SurfaceHit& hit) const {

@@ -52,6 +52,10 @@ class EmbreeScene {
   bool intersect(const Ray& ray, float tnear, float tfar, SurfaceHit& hit) const;
   /// Shading point of a filled-in Embree hit.
   SurfaceHit surface(const RTCRayHit& rh) const;
+  /// Nearest hits of up to 8 coherent rays at once (Embree's packet traversal); rays with
+  /// valid[k] == 0 are ignored. found[k] tells whether ray k hit.
+  void intersect8(const Ray* rays, const float* tnear, const float* tfar, const int* valid,
+                  SurfaceHit* hits, bool* found) const;
 
  private:
   RTCDevice device_ = nullptr;

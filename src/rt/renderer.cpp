@@ -26,20 +26,40 @@ struct Frame {
   int width, height;
 };
 
-// Colour of the primary ray of pixel (i, j).
-glm::vec3 shadePixel(const Frame& f, int i, int j) {
-  const Camera& cam = f.scene.camera;
-  const Ray ray = cam.pixelRay(i, j, f.width, f.height);
-  // Clip against the near and far planes as OpenGL does: by depth along the view axis,
-  // not by distance along the ray.
-  const float cosAxis = glm::dot(ray.direction, f.forward);
-  rt::SurfaceHit hit;
-  if (cosAxis <= 0.0f || !f.embree.intersect(ray, cam.near / cosAxis, cam.far / cosAxis, hit))
-    return f.scene.background;
+// Colour of a primary ray's hit (SPEC §2 at the hit point).
+glm::vec3 shadeHit(const Frame& f, const Ray& ray, const rt::SurfaceHit& hit) {
   const Object& obj = f.scene.objects[hit.object];
   // Light the side facing the viewer (SPEC §7).
   const glm::vec3 N = glm::dot(hit.normal, ray.direction) > 0.0f ? -hit.normal : hit.normal;
-  return shadePoint(f.ctx, obj.material, hit.position, N, cam.position, f.scene.lights);
+  return shadePoint(f.ctx, obj.material, hit.position, N, f.scene.camera.position, f.scene.lights);
+}
+
+// Pixels [i0, i0+n) of row j (n <= 8), traced as one Embree packet.
+void shadeSpan(const Frame& f, Image& img, int i0, int n, int j) {
+  const Camera& cam = f.scene.camera;
+  Ray rays[8];
+  float tnear[8], tfar[8];
+  int valid[8];
+  for (int k = 0; k < 8; ++k) {
+    valid[k] = 0;
+    tnear[k] = 0.0f;
+    tfar[k] = -1.0f;
+    rays[k] = Ray{cam.position, f.forward};
+    if (k >= n) continue;
+    rays[k] = cam.pixelRay(i0 + k, j, f.width, f.height);
+    // Clip against the near and far planes as OpenGL does: by depth along the view axis,
+    // not by distance along the ray.
+    const float cosAxis = glm::dot(rays[k].direction, f.forward);
+    if (cosAxis <= 0.0f) continue;
+    valid[k] = 1;
+    tnear[k] = cam.near / cosAxis;
+    tfar[k] = cam.far / cosAxis;
+  }
+  rt::SurfaceHit hits[8];
+  bool found[8];
+  f.embree.intersect8(rays, tnear, tfar, valid, hits, found);
+  for (int k = 0; k < n; ++k)
+    img.at(i0 + k, j) = found[k] ? shadeHit(f, rays[k], hits[k]) : f.scene.background;
 }
 
 }  // namespace
@@ -75,7 +95,8 @@ Image render(const Scene& scene, const RenderOptions& options) {
                           const int x1 = std::min(tx + kTile, options.width);
                           const int y1 = std::min(ty + kTile, options.height);
                           for (int j = ty; j < y1; ++j)
-                            for (int i = tx; i < x1; ++i) img.at(i, j) = shadePixel(f, i, j);
+                            for (int i = tx; i < x1; i += 8)
+                              shadeSpan(f, img, i, std::min(8, x1 - i), j);
                           progress.advance();
                         }
                       });

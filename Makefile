@@ -1,0 +1,55 @@
+# illum: set-up, build, demo and tests in two commands on a fresh Debian 12 machine.
+#   make demo   installs what is missing, builds, renders the shine figure
+#   make test   installs what is missing, builds, runs every test (ctest)
+# Other targets: build, deps, asan (AddressSanitizer + UBSan build of the tests), clean.
+
+BUILD ?= build
+JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
+
+# Debian packages the project needs (build, tests, benchmarks, docs).
+PACKAGES = cmake make g++ pkg-config \
+  libglm-dev libembree-dev libtbb-dev libassimp-dev nlohmann-json3-dev libcli11-dev \
+  libstb-dev libgtest-dev libbenchmark-dev fonts-dejavu-core \
+  assimp-testmodels povray hyperfine
+
+.PHONY: all deps build demo test asan bench clean
+
+all: build
+
+# Installs the missing packages when run as root; otherwise prints the exact command.
+deps:
+	@missing=""; for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null || exit 1; \
+	  else \
+	    echo "missing packages; run:"; echo "  sudo apt-get install -y$$missing"; exit 1; \
+	  fi; \
+	fi
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	@mkdir -p out
+	@./$(BUILD)/illum figure shine -o out/shine.png
+	@echo "demo: the shine figure is at out/shine.png"
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The tests under AddressSanitizer + UndefinedBehaviorSanitizer, in build-asan/.
+asan: deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DILLUM_SANITIZE=ON -DILLUM_BUILD_BENCH=OFF >/dev/null
+	@cmake --build build-asan -j $(JOBS)
+	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@bash bench/compare_povray.sh $(BUILD)
+
+clean:
+	rm -rf $(BUILD) build-asan out

@@ -1,0 +1,253 @@
+// scene_to_pov: writes a POV-Ray 3.7 scene equivalent to an illum scene file, so that the
+// two renderers can be timed and compared on the same picture (bench/compare_povray.sh).
+//
+//   scene_to_pov SCENE.json OUT.pov [--width W --height H]
+//
+// The image size only enters the camera (POV-Ray's horizontal `angle` and the `right`
+// vector's length follow the aspect ratio); render with the same +W/+H.
+//
+// The mapping (SPEC §2, §7):
+//   course model   phong = spec·shine, phong_size = 1/(1−shine)  (POV's phong is
+//                  phong·(R·V)^phong_size·light colour, untinted, zero where N·L ≤ 0: the
+//                  course's highlight). shine ≥ 1 (a highlight of zero width) writes phong 0.
+//   phong model    phong = spec, phong_size = 128·shine
+//   blinn-phong    specular = spec, roughness = 1/(128·shine)   (POV's specular is Blinn's)
+//   opengl model   not representable (infinite viewer, per-light ambient): refused.
+//   ambient        ambi × Col × scene ambient: finish `ambient ambi` and
+//                  global_settings `ambient_light`.
+//   diffuse        `diffuse diff`, `brilliance 1`; no `diffuse albedo`, no emission, no
+//                  radiosity, lights `shadowless` unless the scene asks for shadows.
+//   lights         POV-Ray has one colour per light; the light's *diffuse* colour is used
+//                  and a warning is printed where its specular colour differs.
+//   gamma          `assumed_gamma 1.0`; render with File_Gamma=1.0 so the PNG holds the
+//                  linear, clamped values that illum writes.
+//   camera         right-handed: `right -x·aspect` flips POV's default left-handed frame;
+//                  `sky` is the scene's up; fovy (vertical) becomes POV's horizontal angle.
+//                  POV-Ray has no near/far planes: objects outside [near, far] would show.
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vector_relational.hpp>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "illum/error.h"
+#include "illum/mesh.h"
+#include "illum/scene.h"
+#include "illum/scene_file.h"
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct FileCloser {
+  void operator()(std::FILE* f) const {
+    if (f) std::fclose(f);
+  }
+};
+
+void vec(std::FILE* f, glm::vec3 v) {
+  std::fprintf(f, "<%.9g, %.9g, %.9g>", static_cast<double>(v.x), static_cast<double>(v.y),
+               static_cast<double>(v.z));
+}
+
+// True if M is a uniform scale followed by a translation (a plain POV-Ray sphere).
+bool uniformScaleTranslate(const glm::mat4& M, glm::vec3& center, float& radius) {
+  const float s = M[0][0];
+  const float eps = 1e-6f * std::fabs(s);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) {
+      const float want = c == r ? s : 0.0f;
+      if (std::fabs(M[c][r] - want) > eps) return false;
+    }
+  if (M[0][3] != 0.0f || M[1][3] != 0.0f || M[2][3] != 0.0f || M[3][3] != 1.0f) return false;
+  center = glm::vec3(M[3]);
+  radius = std::fabs(s);
+  return radius > 0.0f;
+}
+
+void finish(std::FILE* f, const illum::Material& m, illum::Model model) {
+  const double col[3] = {m.color.r, m.color.g, m.color.b};
+  std::fprintf(f, "  texture {\n    pigment { color rgb <%.9g, %.9g, %.9g> }\n", col[0], col[1],
+               col[2]);
+  std::fprintf(f, "    finish {\n      ambient %.9g\n      emission 0\n      diffuse %.9g\n"
+                  "      brilliance 1\n",
+               static_cast<double>(m.ambi), static_cast<double>(m.diff));
+  const double spec = m.spec, shine = m.shine;
+  switch (model) {
+    case illum::Model::Course:
+      if (shine >= 1.0) {
+        // illum's limit for shine = 1 is a highlight of zero width (nothing visible).
+        std::fprintf(f, "      phong 0\n");
+      } else {
+        std::fprintf(f, "      phong %.9g\n      phong_size %.9g\n", spec * shine,
+                     1.0 / (1.0 - shine));
+      }
+      std::fprintf(f, "      specular 0\n");
+      break;
+    case illum::Model::Phong:
+      std::fprintf(f, "      phong %.9g\n      phong_size %.9g\n      specular 0\n", spec,
+                   128.0 * shine);
+      break;
+    case illum::Model::BlinnPhong:
+      std::fprintf(f, "      phong 0\n      specular %.9g\n      roughness %.9g\n", spec,
+                   shine > 0.0 ? 1.0 / (128.0 * shine) : 1.0);
+      break;
+    case illum::Model::OpenGL:
+      break;  // refused earlier
+  }
+  if (m.reflection > 0.0f)
+    std::fprintf(f, "      reflection { %.9g }\n", static_cast<double>(m.reflection));
+  else
+    std::fprintf(f, "      reflection 0\n");
+  std::fprintf(f, "    }\n  }\n");
+}
+
+void writeMesh(std::FILE* f, const illum::Object& obj, illum::Model model) {
+  illum::Mesh world = illum::transformed(obj.mesh, obj.worldFromObject);
+  world.computeNormalsIfMissing();
+  std::fprintf(f, "// %s: %zu triangles, smooth (per-vertex normals), in world space\n",
+               obj.name.c_str(), world.triangles.size());
+  std::fprintf(f, "mesh2 {\n  vertex_vectors {\n    %zu", world.positions.size());
+  for (const glm::vec3& p : world.positions) {
+    std::fputs(",\n    ", f);
+    vec(f, p);
+  }
+  std::fprintf(f, "\n  }\n  normal_vectors {\n    %zu", world.normals.size());
+  for (const glm::vec3& n : world.normals) {
+    std::fputs(",\n    ", f);
+    vec(f, n);
+  }
+  std::fprintf(f, "\n  }\n  face_indices {\n    %zu", world.triangles.size());
+  for (const glm::uvec3& t : world.triangles) std::fprintf(f, ",\n    <%u, %u, %u>", t.x, t.y, t.z);
+  std::fprintf(f, "\n  }\n");
+  finish(f, obj.material, model);
+  std::fprintf(f, "}\n");
+}
+
+void writeSphere(std::FILE* f, const illum::Object& obj, illum::Model model) {
+  glm::vec3 c;
+  float r = 0.0f;
+  std::fprintf(f, "// %s: exact sphere\n", obj.name.c_str());
+  if (uniformScaleTranslate(obj.worldFromObject, c, r)) {
+    std::fputs("sphere {\n  ", f);
+    vec(f, c);
+    std::fprintf(f, ", %.9g\n", static_cast<double>(r));
+  } else {
+    // The unit sphere mapped by worldFromObject. POV-Ray's matrix acts on row vectors:
+    // rows 1-3 are the images of x, y, z (glm's columns 0-2), row 4 the translation.
+    const glm::mat4& M = obj.worldFromObject;
+    std::fputs("sphere {\n  <0, 0, 0>, 1\n  matrix <", f);
+    for (int c4 = 0; c4 < 4; ++c4)
+      for (int r3 = 0; r3 < 3; ++r3)
+        std::fprintf(f, "%.9g%s", static_cast<double>(M[c4][r3]), c4 == 3 && r3 == 2 ? ">\n" : ", ");
+  }
+  finish(f, obj.material, model);
+  std::fprintf(f, "}\n");
+}
+
+int usage(const char* argv0) {
+  std::fprintf(stderr, "usage: %s SCENE.json OUT.pov [--width W] [--height H]\n", argv0);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string in, out;
+  int width = 1920, height = 1080;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if ((a == "--width" || a == "--height") && i + 1 < argc) {
+      const int v = std::atoi(argv[++i]);
+      if (v <= 0) return usage(argv[0]);
+      (a == "--width" ? width : height) = v;
+    } else if (a == "-h" || a == "--help") {
+      usage(argv[0]);
+      return 0;
+    } else if (in.empty()) {
+      in = a;
+    } else if (out.empty()) {
+      out = a;
+    } else {
+      return usage(argv[0]);
+    }
+  }
+  if (in.empty() || out.empty()) return usage(argv[0]);
+
+  try {
+    const illum::Scene scene = illum::loadScene(in);
+    if (scene.model == illum::Model::OpenGL)
+      throw illum::InputError(in + ": the \"opengl\" model (infinite viewer, per-light ambient) "
+                                   "has no POV-Ray equivalent");
+    for (const illum::Object& o : scene.objects)
+      if (o.material.transparency > 0.0f)
+        std::fprintf(stderr, "scene_to_pov: warning: %s: transparency is not converted\n",
+                     o.name.c_str());
+
+    std::unique_ptr<std::FILE, FileCloser> file(std::fopen(out.c_str(), "w"));
+    if (!file) throw illum::InputError(out + ": cannot write: " + std::strerror(errno));
+    std::FILE* f = file.get();
+    static char buffer[1 << 20];
+    std::setvbuf(f, buffer, _IOFBF, sizeof buffer);
+
+    std::fprintf(f, "// POV-Ray 3.7 scene written by scene_to_pov from %s\n", in.c_str());
+    std::fprintf(f, "// Render with File_Gamma=1.0 (+FN, -A) at +W%d +H%d.\n#version 3.7;\n\n",
+                 width, height);
+    std::fprintf(f, "global_settings {\n  assumed_gamma 1.0\n  ambient_light rgb ");
+    vec(f, scene.ambient);
+    std::fprintf(f, "\n  max_trace_level %d\n}\n\n", std::max(1, scene.raytrace.depth));
+    std::fprintf(f, "background { color rgb ");
+    vec(f, scene.background);
+    std::fprintf(f, " }\n\n");
+
+    // Camera: POV-Ray's horizontal angle from the vertical fovy and the aspect ratio.
+    const illum::Camera& cam = scene.camera;
+    const double aspect = static_cast<double>(width) / height;
+    const double hfov =
+        2.0 * std::atan(aspect * std::tan(0.5 * static_cast<double>(cam.fovy) * kPi / 180.0)) *
+        180.0 / kPi;
+    std::fprintf(f, "camera {\n  perspective\n  location ");
+    vec(f, cam.position);
+    std::fprintf(f, "\n  up <0, 1, 0>\n  right <%.9g, 0, 0>  // negative: right-handed\n", -aspect);
+    std::fprintf(f, "  sky ");
+    vec(f, cam.up);
+    std::fprintf(f, "\n  angle %.9g  // horizontal; vertical fovy %.9g\n  look_at ", hfov,
+                 static_cast<double>(cam.fovy));
+    vec(f, cam.target);
+    std::fprintf(f, "\n}\n\n");
+
+    for (const illum::PointLight& l : scene.lights) {
+      if (glm::any(glm::notEqual(l.diffuse, l.specular)))
+        std::fprintf(stderr,
+                     "scene_to_pov: warning: POV-Ray lights have one colour; using the diffuse "
+                     "colour, the highlight's (specular) colour differs\n");
+      std::fprintf(f, "light_source {\n  ");
+      vec(f, l.position);
+      std::fprintf(f, "\n  color rgb ");
+      vec(f, l.diffuse);
+      std::fprintf(f, "\n%s}\n\n", scene.raytrace.shadows ? "" : "  shadowless\n");
+    }
+
+    for (const illum::Object& o : scene.objects) {
+      if (o.kind == illum::Object::Kind::Sphere)
+        writeSphere(f, o, scene.model);
+      else if (!o.mesh.triangles.empty())
+        writeMesh(f, o, scene.model);
+      std::fputc('\n', f);
+    }
+    if (std::fflush(f) != 0 || std::ferror(f))
+      throw illum::InputError(out + ": write failed");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scene_to_pov: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
