@@ -16,7 +16,8 @@
 //   ambient        ambi × Col × scene ambient: finish `ambient ambi` and
 //                  global_settings `ambient_light`.
 //   diffuse        `diffuse diff`, `brilliance 1`; no `diffuse albedo`, no emission, no
-//                  radiosity, lights `shadowless` unless the scene asks for shadows.
+//                  radiosity; objects are `no_shadow` unless the scene asks for shadows
+//                  (not `shadowless` lights: POV-Ray's shadowless lights give no highlights).
 //   lights         POV-Ray has one colour per light; the light's *diffuse* colour is used
 //                  and a warning is printed where its specular colour differs.
 //   gamma          `assumed_gamma 1.0`; render with File_Gamma=1.0 so the PNG holds the
@@ -73,7 +74,7 @@ bool uniformScaleTranslate(const glm::mat4& M, glm::vec3& center, float& radius)
   return radius > 0.0f;
 }
 
-void finish(std::FILE* f, const illum::Material& m, illum::Model model) {
+void finish(std::FILE* f, const illum::Material& m, illum::Model model, bool shadows) {
   const double col[3] = {m.color.r, m.color.g, m.color.b};
   std::fprintf(f, "  texture {\n    pigment { color rgb <%.9g, %.9g, %.9g> }\n", col[0], col[1],
                col[2]);
@@ -108,9 +109,10 @@ void finish(std::FILE* f, const illum::Material& m, illum::Model model) {
   else
     std::fprintf(f, "      reflection 0\n");
   std::fprintf(f, "    }\n  }\n");
+  if (!shadows) std::fprintf(f, "  no_shadow\n");
 }
 
-void writeMesh(std::FILE* f, const illum::Object& obj, illum::Model model) {
+void writeMesh(std::FILE* f, const illum::Object& obj, illum::Model model, bool shadows) {
   illum::Mesh world = illum::transformed(obj.mesh, obj.worldFromObject);
   world.computeNormalsIfMissing();
   std::fprintf(f, "// %s: %zu triangles, smooth (per-vertex normals), in world space\n",
@@ -128,11 +130,11 @@ void writeMesh(std::FILE* f, const illum::Object& obj, illum::Model model) {
   std::fprintf(f, "\n  }\n  face_indices {\n    %zu", world.triangles.size());
   for (const glm::uvec3& t : world.triangles) std::fprintf(f, ",\n    <%u, %u, %u>", t.x, t.y, t.z);
   std::fprintf(f, "\n  }\n");
-  finish(f, obj.material, model);
+  finish(f, obj.material, model, shadows);
   std::fprintf(f, "}\n");
 }
 
-void writeSphere(std::FILE* f, const illum::Object& obj, illum::Model model) {
+void writeSphere(std::FILE* f, const illum::Object& obj, illum::Model model, bool shadows) {
   glm::vec3 c;
   float r = 0.0f;
   std::fprintf(f, "// %s: exact sphere\n", obj.name.c_str());
@@ -149,7 +151,7 @@ void writeSphere(std::FILE* f, const illum::Object& obj, illum::Model model) {
       for (int r3 = 0; r3 < 3; ++r3)
         std::fprintf(f, "%.9g%s", static_cast<double>(M[c4][r3]), c4 == 3 && r3 == 2 ? ">\n" : ", ");
   }
-  finish(f, obj.material, model);
+  finish(f, obj.material, model, shadows);
   std::fprintf(f, "}\n");
 }
 
@@ -233,14 +235,16 @@ int main(int argc, char** argv) {
       vec(f, l.position);
       std::fprintf(f, "\n  color rgb ");
       vec(f, l.diffuse);
-      std::fprintf(f, "\n%s}\n\n", scene.raytrace.shadows ? "" : "  shadowless\n");
+      // Not `shadowless`: POV-Ray's shadowless lights are fill lights and give no
+      // highlights. Without shadows the objects are `no_shadow` instead.
+      std::fprintf(f, "\n}\n\n");
     }
 
     for (const illum::Object& o : scene.objects) {
       if (o.kind == illum::Object::Kind::Sphere)
-        writeSphere(f, o, scene.model);
+        writeSphere(f, o, scene.model, scene.raytrace.shadows);
       else if (!o.mesh.triangles.empty())
-        writeMesh(f, o, scene.model);
+        writeMesh(f, o, scene.model, scene.raytrace.shadows);
       std::fputc('\n', f);
     }
     if (std::fflush(f) != 0 || std::ferror(f))
