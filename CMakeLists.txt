@@ -55,6 +55,11 @@ target_compile_definitions(illum_core PRIVATE
 add_executable(illum apps/illum/main.cpp apps/illum/commands.cpp)
 target_link_libraries(illum PRIVATE illum::core CLI11::CLI11)
 
+option(ILLUM_BUILD_EXAMPLES "Build the examples" ON)
+if(ILLUM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
 if(ILLUM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

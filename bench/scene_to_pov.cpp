@@ -55,7 +55,7 @@ struct FileCloser {
 };
 
 void vec(std::FILE* f, glm::vec3 v) {
-  std::fprintf(f, "<%.9g, %.9g, %.9g>", static_cast<double>(v.x), static_cast<double>(v.y),
+  std::fprintf(f, "<%.8g, %.8g, %.8g>", static_cast<double>(v.x), static_cast<double>(v.y),
                static_cast<double>(v.z));
 }
 
@@ -240,7 +240,10 @@ int main(int argc, char** argv) {
       std::fprintf(f, "\n}\n\n");
     }
 
+    std::size_t spheres = 0, triangles = 0;
     for (const illum::Object& o : scene.objects) {
+      if (o.kind == illum::Object::Kind::Sphere) ++spheres;
+      else triangles += o.mesh.triangleCount();
       if (o.kind == illum::Object::Kind::Sphere)
         writeSphere(f, o, scene.model, scene.raytrace.shadows);
       else if (!o.mesh.triangles.empty())
@@ -249,6 +252,8 @@ int main(int argc, char** argv) {
     }
     if (std::fflush(f) != 0 || std::ferror(f))
       throw illum::InputError(out + ": write failed");
+    std::printf("%s -> %s: %zu objects, %zu spheres, %zu triangles\n", in.c_str(), out.c_str(),
+                scene.objects.size(), spheres, triangles);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "scene_to_pov: %s\n", e.what());
     return 1;

@@ -19,6 +19,10 @@ struct RenderOptions {
   bool progress = false;             ///< progress bar on stderr (a terminal only; default off)
   /// Polled by workers; when it returns true rendering stops and throws Interrupted.
   std::function<bool()> cancelled;
+
+  RenderOptions() = default;
+  /// Options for a width x height image, everything else by default.
+  RenderOptions(int w, int h) : width(w), height(h) {}
 };
 
 /// Renders the scene into a linear float image (values unclamped).
