@@ -51,9 +51,28 @@ target_link_libraries(illum_core
 target_compile_definitions(illum_core PRIVATE
   ILLUM_FONT_DIR="/usr/share/fonts/truetype/dejavu")
 
+# --- illum::gl: the OpenGL 3.3 renderer and its contexts (headless EGL; GLFW in the viewer) ---
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+file(GLOB ILLUM_GLSL CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gl/shaders/*.glsl)
+set(ILLUM_EMBEDDED_GLSL ${CMAKE_BINARY_DIR}/generated/embedded_glsl.cpp)
+string(REPLACE ";" "|" ILLUM_GLSL_ARG "${CMAKE_SOURCE_DIR}/include/illum/shading/illumination.glsl;${ILLUM_GLSL}")
+add_custom_command(
+  OUTPUT ${ILLUM_EMBEDDED_GLSL}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ILLUM_EMBEDDED_GLSL}
+          -DINPUTS=${ILLUM_GLSL_ARG} -P ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${CMAKE_SOURCE_DIR}/include/illum/shading/illumination.glsl ${ILLUM_GLSL}
+          ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding the GLSL sources" VERBATIM)
+file(GLOB ILLUM_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gl/*.cpp)
+add_library(illum_gl ${ILLUM_GL_SOURCES} ${ILLUM_EMBEDDED_GLSL})
+add_library(illum::gl ALIAS illum_gl)
+target_include_directories(illum_gl PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(illum_gl PUBLIC illum::core PRIVATE PkgConfig::EPOXY)
+
 # --- the command line ---
 add_executable(illum apps/illum/main.cpp apps/illum/commands.cpp)
-target_link_libraries(illum PRIVATE illum::core CLI11::CLI11)
+target_link_libraries(illum PRIVATE illum::core illum::gl CLI11::CLI11)
 
 option(ILLUM_BUILD_EXAMPLES "Build the examples" ON)
 if(ILLUM_BUILD_EXAMPLES)

@@ -10,6 +10,8 @@
 
 #include "illum/error.h"
 #include "illum/figures.h"
+#include "illum/gl/context.h"
+#include "illum/gl/renderer.h"
 #include "illum/image.h"
 #include "illum/scene_file.h"
 
@@ -52,6 +54,9 @@ int guarded(F&& f) {
   } catch (const Interrupted&) {
     std::fprintf(stderr, "\nillum: interrupted; no output written\n");
     return 130;
+  } catch (const gl::GlError& e) {
+    std::fprintf(stderr, "illum: %s\n", e.what());
+    return 1;
   } catch (const InputError& e) {
     std::fprintf(stderr, "illum: %s\n", e.what());
     return 1;
@@ -69,8 +74,14 @@ int guarded(F&& f) {
 int render(const std::string& scenePath, const ImageArgs& args) {
   return guarded([&] {
     const RenderOptions o = renderOptions(args);
+    const bool gl = args.renderer == "gl";
+    if (!gl && args.renderer != "cpu" && args.renderer != "rt")
+      throw InputError("unknown renderer \"" + args.renderer + "\"; expected one of: cpu, gl");
+    const gl::Shading shading = gl::parseShading(args.shading);
+    if (!gl && shading != gl::Shading::PerPixel)
+      throw InputError("--shading per-vertex needs --renderer gl (the CPU renderer shades per pixel)");
     const Scene scene = loadScene(scenePath);
-    save(illum::render(scene, o), args);
+    save(gl ? gl::renderGl(scene, o, shading) : illum::render(scene, o), args);
   });
 }
 

@@ -19,6 +19,8 @@ struct ImageArgs {
   std::string components = "all";
   bool srgb = false;
   bool quiet = false;
+  std::string renderer = "cpu";  ///< cpu (alias rt) or gl
+  std::string shading = "per-pixel";  ///< gl only: per-pixel or per-vertex
 };
 
 int render(const std::string& scenePath, const ImageArgs& args);

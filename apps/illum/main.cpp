@@ -39,6 +39,12 @@ int main(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "render a scene file to a PNG with the CPU renderer");
   render->add_option("scene", scene, "scene file (JSON, see docs/scene-format.md)")->required();
   addImageOptions(render, renderArgs, true, 800, 600);
+  render->add_option("--renderer", renderArgs.renderer,
+                     "cpu (ray casting, the reference; default) or gl (OpenGL 3.3, headless "
+                     "through EGL: a GPU or Mesa's llvmpipe)");
+  render->add_option("--shading", renderArgs.shading,
+                     "with --renderer gl: per-pixel (default) or per-vertex (Gouraud, as "
+                     "fixed-function OpenGL and libg3x)");
 
   CLI::App* figure = app.add_subcommand("figure", "reproduce a figure of the course: shine (the four "
                                         "spheres of shine 0.2, 0.5, 0.8, 0.99) or falloff (the "

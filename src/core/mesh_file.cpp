@@ -10,6 +10,8 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -145,6 +147,96 @@ class Merger {
   const aiScene& scene_;
 };
 
+// Whitespace-separated words of a text, '#' comments skipped (OFF); stops after `max`.
+std::vector<std::string> words(const std::string& text, std::size_t max, bool hashComments) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < text.size() && out.size() < max) {
+    const char c = text[i];
+    if (hashComments && c == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+    } else {
+      std::size_t j = i;
+      while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) &&
+             !(hashComments && text[j] == '#'))
+        ++j;
+      out.push_back(text.substr(i, j - i));
+      i = j;
+    }
+  }
+  return out;
+}
+
+// A decimal count; saturates at 2^64 - 1 for absurdly long ones.
+bool toCount(const std::string& w, std::uint64_t& n) {
+  if (w.empty() || w.find_first_not_of("0123456789") != std::string::npos) return false;
+  n = 0;
+  for (char c : w) {
+    const auto d = static_cast<std::uint64_t>(c - '0');
+    if (n > (~std::uint64_t(0) - d) / 10) {
+      n = ~std::uint64_t(0);
+      return true;
+    }
+    n = n * 10 + d;
+  }
+  return true;
+}
+
+// OFF and PLY headers declare element counts, and assimp allocates what they declare before
+// reading: a 300-byte OFF file claiming 3·10^11 vertices takes minutes to fail. Reject
+// headers that declare more elements than the file could hold, before assimp sees them.
+void checkDeclaredCounts(const std::string& path, const std::string& head, std::uintmax_t fileSize) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const auto tooMany = [&](std::uint64_t count, const std::string& what) {
+    throw InputError(path + ": the header declares " + std::to_string(count) + " " + what +
+                     ", more than the file's " + std::to_string(fileSize) + " bytes can hold");
+  };
+  if (ext == ".off") {
+    const std::vector<std::string> w = words(head, 4, true);
+    // [ST][C][N][4][n]OFF [BINARY], then "vertices faces edges"; nOFF and binary files
+    // have other layouts and are left to assimp.
+    if (w.size() < 3 || w[0].size() < 3 || w[0].compare(w[0].size() - 3, 3, "OFF") != 0) return;
+    if (w[0].find_first_of("n4") != std::string::npos || w[1] == "BINARY") return;
+    std::uint64_t nv = 0, nf = 0;
+    if (!toCount(w[1], nv) || !toCount(w[2], nf)) return;
+    // An ASCII vertex takes at least 6 bytes ("0 0 0\n"), a face at least 2 ("0\n").
+    if (nv > fileSize / 5) tooMany(nv, "vertices");
+    if (nf > fileSize / 2) tooMany(nf, "faces");
+  } else if (ext == ".ply") {
+    const std::size_t end = head.find("end_header");
+    if (head.compare(0, 3, "ply") != 0 || end == std::string::npos) return;
+    const std::vector<std::string> w = words(head.substr(0, end), 100000, false);
+    bool binary = false;
+    // Each element's smallest size: 1 byte per property in binary files (a list may be
+    // empty but has its count), 2 per property in ASCII files ("0 ").
+    std::uint64_t minBytes = 0;
+    std::uint64_t count = 0;
+    int properties = 0;
+    std::string name;
+    const auto flush = [&]() {
+      if (count == 0) return;
+      const std::uint64_t per = static_cast<std::uint64_t>(std::max(properties, 1)) * (binary ? 1 : 2);
+      if (count > fileSize / per) tooMany(count, "\"" + name + "\" elements");
+      minBytes += count * per;
+    };
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      if (w[i] == "format" && i + 1 < w.size()) binary = w[i + 1] != "ascii";
+      if (w[i] == "element" && i + 2 < w.size()) {
+        flush();
+        name = w[i + 1];
+        properties = 0;
+        if (!toCount(w[i + 2], count)) count = 0;
+      }
+      if (w[i] == "property") ++properties;
+    }
+    flush();
+    if (minBytes > fileSize) tooMany(minBytes, "bytes of elements");
+  }
+}
+
 }  // namespace
 
 Mesh loadMesh(const std::string& path) {
@@ -154,12 +246,16 @@ Mesh loadMesh(const std::string& path) {
     if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": cannot read file: is a directory");
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) throw InputError(path + ": cannot read file: " + std::strerror(errno));
+    std::string head(65536, '\0');
+    head.resize(std::fread(head.data(), 1, head.size(), f));
     std::fclose(f);
+    checkDeclaredCounts(path, head, std::filesystem::file_size(path, ec));
   }
 
   Assimp::Importer importer;
-  // SortByPType moves points and lines into meshes of their own; drop those meshes.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // SortByPType moves points and lines into meshes of their own, which Merger skips.
+  // (AI_CONFIG_PP_SBP_REMOVE would drop them too, but turns a file of lines only into the
+  // vaguer error "No meshes remaining".)
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_GenSmoothNormals | aiProcess_SortByPType |
                          aiProcess_ValidateDataStructure;
@@ -175,8 +271,14 @@ Mesh loadMesh(const std::string& path) {
     std::string reason = importer.GetErrorString();
     if (reason.empty()) reason = "unknown error";
     // assimp's messages may span lines; keep ours to one.
-    for (char& c : reason)
-      if (c == '\n' || c == '\r') c = ' ';
+    std::string oneLine;
+    for (char c : reason) {
+      if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+      if (c == ' ' && (oneLine.empty() || oneLine.back() == ' ')) continue;
+      oneLine += c;
+    }
+    while (!oneLine.empty() && oneLine.back() == ' ') oneLine.pop_back();
+    reason = oneLine.empty() ? "unknown error" : oneLine;
     throw InputError(path + ": " + reason);
   }
 

@@ -113,9 +113,9 @@ TEST(JsonValue, LocationsOfValuesAndKeys) {
 }
 
 TEST(JsonValue, ColumnsCountCodePoints) {
-  // "é" is two bytes but one column; "😀" four bytes, one column.
+  // [1 "2 é3 😀4 "5 ,6 space7 then 7 at column 8: "é" is two bytes and "😀" four, one column each.
   const Value v = parse("[\"\xC3\xA9\xF0\x9F\x98\x80\", 7]");
-  EXPECT_EQ(v.items()[1].location().column, 7);
+  EXPECT_EQ(v.items()[1].location().column, 8);
 }
 
 TEST(JsonValue, ByteOrderMarkIsSkipped) {

@@ -172,8 +172,15 @@ TEST(MeshFile, Errors) {
   EXPECT_EQ(errorOf(garbage).rfind(garbage + ": ", 0), 0u) << errorOf(garbage);
   const std::string unknown = writeFile("mesh.xyzzy", "v 0 0 0\n");
   EXPECT_EQ(errorOf(unknown).rfind(unknown + ": ", 0), 0u) << errorOf(unknown);
-  const std::string badIndex = writeFile("bad_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
-  EXPECT_EQ(errorOf(badIndex).rfind(badIndex + ": ", 0), 0u) << errorOf(badIndex);
+  // Headers declaring more elements than the file can hold are rejected at once (assimp
+  // would first allocate them: minutes for invalid/OutOfMemory.off).
+  const std::string hugeOff = writeFile("huge.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NE(errorOf(hugeOff).find("the header declares 1000000000 faces"), std::string::npos) << errorOf(hugeOff);
+  const std::string hugePly = writeFile("huge.ply",
+                                        "ply\nformat binary_little_endian 1.0\nelement vertex 353535235\n"
+                                        "property float x\nproperty float y\nproperty float z\nend_header\n0000");
+  EXPECT_NE(errorOf(hugePly).find("the header declares 353535235 \"vertex\" elements"), std::string::npos)
+      << errorOf(hugePly);
 }
 
 TEST(MeshFile, NonFiniteCoordinatesAreRejected) {

@@ -378,7 +378,7 @@ TEST(SceneFileErrors, MalformedJson) {
 
 TEST(SceneFileErrors, WrongTypes) {
   EXPECT_SCENE_ERROR("[]", 1, 1, "\"scene\" must be an object, got array");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": "big"}]})", 1, 43,
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": "big"}]})", 1, 44,
                      "\"radius\" must be a number, got string");
   EXPECT_SCENE_ERROR(R"({"camera": [5,5,5]})", 1, 12, "\"camera\" must be an object, got array");
   EXPECT_SCENE_ERROR(R"({"lights": {}})", 1, 12, "\"lights\" must be an array, got object");
@@ -389,8 +389,8 @@ TEST(SceneFileErrors, WrongTypes) {
   EXPECT_SCENE_ERROR(R"({"raytrace": {"shadows": 1}})", 1, 26, "\"shadows\" must be true or false, got number");
   EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": "5"}})", 1, 24, "\"depth\" must be an integer, got string");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": 3}]})", 1, 24, "\"shape\" must be a string, got number");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "name": null}]})", 1, 41, "\"name\" must be a string, got null");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": []}]})", 1, 45, "\"material\" must be an object");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "name": null}]})", 1, 42, "\"name\" must be a string, got null");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": []}]})", 1, 46, "\"material\" must be an object");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": 1}]})", 1, 45, "\"transform\" must be an object or an array");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": [1]}]})", 1, 46, "\"transform[0]\" must be an object");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"scale": "2"}}]})", 1, 55,
@@ -413,11 +413,11 @@ TEST(SceneFileErrors, UnknownKeys) {
   EXPECT_SCENE_ERROR(R"({"raytrace": {"shadow": true}})", 1, 15, "unknown key \"shadow\" in \"raytrace\"");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"move": [1,2,3]}}]})", 1, 46,
                      "unknown key \"move\" in \"transform\"");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": {"angle": 1, "axs": [1,0,0]}}}]})", 1, 70,
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": {"angle": 1, "axs": [1,0,0]}}}]})", 1, 69,
                      "unknown key \"axs\" in \"rotate\"");
   // Keys of another shape are unknown here.
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "radius": 1}]})", 1, 32, "unknown key \"radius\" in a cube object");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh", "file": "a.obj", "center": [0,0,0]}]})", 1, 48,
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh", "file": "a.obj", "center": [0,0,0]}]})", 1, 49,
                      "unknown key \"center\" in a mesh object");
 }
 
@@ -425,7 +425,7 @@ TEST(SceneFileErrors, OutOfRange) {
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"shine": 1.5}}]})", 1, 56,
                      "\"shine\" must be in [0,1], got 1.5");
   for (const char* key : {"ambi", "diff", "spec", "alpha", "reflection", "transparency"}) {
-    const std::string text = std::string(R"({"objects": [{"shape": "sphere", "material": {")") + key + "\": -0.5}}]})";
+    const std::string text = std::string(R"({"objects": [{"shape": "sphere", "material": {")") + key + "\": -0.5}}]}";
     const std::string msg = errorOf(text);
     EXPECT_NE(msg.find(std::string("\"") + key + "\" must be in [0,1], got -0.5"), std::string::npos) << msg;
   }
@@ -435,7 +435,7 @@ TEST(SceneFileErrors, OutOfRange) {
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": 0}]})", 1, 44, "\"radius\" must be > 0, got 0");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "size": -1}]})", 1, 40, "\"size\" must be > 0, got -1");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cylinder", "height": 0}]})", 1, 46, "\"height\" must be > 0");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "major": 1, "minor": 1}]})", 1, 55,
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "major": 1, "minor": 1}]})", 1, 54,
                      "\"minor\" (1) must be smaller than \"major\" (1)");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "major": 0.2}]})", 1, 42, "\"minor\" (0.25) must be smaller");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "resolution": 2}]})", 1, 48,
@@ -560,7 +560,7 @@ TEST(SceneFileErrors, LoadScene) {
     loadScene(bad);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), bad + ":2:47: \"radius\" must be > 0, got -1");
+    EXPECT_EQ(std::string(e.what()), bad + ":2:45: \"radius\" must be > 0, got -1");
   }
 }
 

@@ -1,0 +1,34 @@
+#pragma once
+// Where an OpenGL 3.3 core context comes from: a headless EGL context (the EGL device
+// platform on a GPU, Mesa's surfaceless platform and llvmpipe without one) or, in the
+// viewer, a GLFW window. The renderer only assumes a current context.
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace illum::gl {
+
+/// An OpenGL problem that stops rendering (no display, no context, a shader that does not
+/// compile); what() is one line.
+class GlError : public std::runtime_error {
+ public:
+  explicit GlError(const std::string& m) : std::runtime_error(m) {}
+};
+
+/// An OpenGL context that can be made current on the calling thread.
+class Context {
+ public:
+  virtual ~Context() = default;
+  /// Makes the context current on this thread.
+  virtual void makeCurrent() = 0;
+  /// "EGL device (NVIDIA ...)" or "EGL surfaceless (llvmpipe ...)", with GL_RENDERER.
+  virtual std::string description() const = 0;
+};
+
+/// A headless OpenGL 3.3 core context through EGL, already current. Tries the EGL device
+/// platform (a real GPU) first, then Mesa's surfaceless platform; ILLUM_EGL_PLATFORM=device
+/// or =surfaceless forces one. Throws GlError saying what is missing.
+std::unique_ptr<Context> createHeadlessContext();
+
+}  // namespace illum::gl

@@ -1,0 +1,95 @@
+#pragma once
+// The real-time OpenGL renderer (OpenGL 3.3 core, GLSL 330): the same scenes, models and
+// formulas as the CPU renderer — the shaders embed include/illum/shading/illumination.glsl.
+// Assumes a current context (see context.h); meshes are uploaded once by setScene.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "illum/image.h"
+#include "illum/render.h"
+#include "illum/scene.h"
+
+namespace illum::gl {
+
+/// Where the model is evaluated.
+enum class Shading {
+  PerPixel,   ///< in the fragment shader (default; equals the CPU renderer)
+  PerVertex,  ///< in the vertex shader, colours interpolated (Gouraud, fixed-function OpenGL)
+};
+
+/// Parses "per-pixel" or "per-vertex"; throws InputError listing both otherwise.
+Shading parseShading(const std::string& name);
+
+/// A flat-coloured, unlit line segment / point for overlays (normals, light, axes).
+struct OverlayVertex {
+  glm::vec3 position;
+  glm::vec3 color;
+};
+
+/// Unlit overlays drawn over the lit surfaces: GL_LINES pairs and GL_POINTS.
+struct Overlay {
+  std::vector<OverlayVertex> lines;   ///< two vertices per segment
+  std::vector<OverlayVertex> points;
+  float pointSize = 6.0f;             ///< in pixels (default 6)
+  bool onTop = false;                 ///< ignore the depth buffer (default: hidden by surfaces)
+};
+
+/// Options of one frame.
+struct DrawOptions {
+  int width = 800, height = 600;   ///< viewport size in pixels (default 800x600)
+  std::optional<Model> model;      ///< overrides the scene's model when set
+  int components = AllComponents;  ///< component mask (default all)
+  Shading shading = Shading::PerPixel;
+  bool wireframe = false;          ///< polygons as lines (default filled)
+  /// Resolution of the tessellation that stands in for exact spheres in per-vertex mode
+  /// (Gouraud needs vertices; default 32, as a typical glutSolidSphere call).
+  int sphereResolution = 32;
+};
+
+/// Draws scenes with the current context.
+class Renderer {
+ public:
+  /// Compiles the shaders; throws GlError with the driver's log if one fails.
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Uploads the scene's meshes into buffers (once; call again when the geometry changes).
+  void setScene(const Scene& scene);
+  /// Draws the scene (materials, lights and camera are read each frame, without allocating)
+  /// into the bound framebuffer; clears it with the background first.
+  void draw(const Scene& scene, const DrawOptions& options);
+  /// Draws unlit overlays with the scene's camera (after draw()).
+  void drawOverlay(const Scene& scene, const Overlay& overlay, const DrawOptions& options);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// An offscreen framebuffer (float colour + depth) of the given size, bound while alive.
+class Framebuffer {
+ public:
+  Framebuffer(int width, int height);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+  /// Binds it as the draw and read framebuffer.
+  void bind();
+  /// Reads the colour back, row 0 at the top, as linear floats.
+  Image read() const;
+
+ private:
+  unsigned fbo_ = 0, color_ = 0, depth_ = 0;
+  int width_, height_;
+};
+
+/// Renders a scene headless with OpenGL (EGL context created on first use and kept).
+/// Throws GlError when no context can be made.
+Image renderGl(const Scene& scene, const RenderOptions& options,
+               Shading shading = Shading::PerPixel);
+
+}  // namespace illum::gl

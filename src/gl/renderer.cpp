@@ -1,0 +1,401 @@
+// The OpenGL renderer: meshes with per-pixel or per-vertex shading, exact spheres as
+// ray-cast impostors, unlit overlays. Everything is uploaded once by setScene; a frame
+// only sets uniforms and draws.
+
+#include "illum/gl/renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <array>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+
+#include "illum/error.h"
+#include "illum/gl/context.h"
+#include "illum/primitives.h"
+#include "illum/transform.h"
+#include "shader.h"
+
+namespace illum::gl {
+namespace embedded {
+extern const char* const mesh_vert;
+extern const char* const mesh_frag;
+extern const char* const sphere_vert;
+extern const char* const sphere_frag;
+extern const char* const overlay_vert;
+extern const char* const overlay_frag;
+}  // namespace embedded
+
+Shading parseShading(const std::string& name) {
+  if (name == "per-pixel") return Shading::PerPixel;
+  if (name == "per-vertex") return Shading::PerVertex;
+  throw InputError("unknown shading \"" + name + "\"; expected per-pixel or per-vertex");
+}
+
+namespace {
+
+constexpr int kMaxLights = 16;  // ILLUM_MAX_LIGHTS in lighting.glsl
+
+// Uniform locations of a lit program, looked up once.
+struct LitProgram {
+  GLuint id = 0;
+  GLint clipFromWorld, worldFromObject, normalFromObject, objectFromWorld, perVertex, forward,
+      nearPlane, farPlane;
+  GLint eye, model, components, sceneAmbient, infiniteViewer, numLights, lightPos, lightAmbient,
+      lightDiffuse, lightSpecular, color, ambi, diff, spec, shine;
+
+  void locate() {
+    auto u = [this](const char* n) { return glGetUniformLocation(id, n); };
+    clipFromWorld = u("uClipFromWorld");
+    worldFromObject = u("uWorldFromObject");
+    normalFromObject = u("uNormalFromObject");
+    objectFromWorld = u("uObjectFromWorld");
+    perVertex = u("uPerVertex");
+    forward = u("uForward");
+    nearPlane = u("uNear");
+    farPlane = u("uFar");
+    eye = u("uEye");
+    model = u("uModel");
+    components = u("uComponents");
+    sceneAmbient = u("uSceneAmbient");
+    infiniteViewer = u("uInfiniteViewer");
+    numLights = u("uNumLights");
+    lightPos = u("uLightPos");
+    lightAmbient = u("uLightAmbient");
+    lightDiffuse = u("uLightDiffuse");
+    lightSpecular = u("uLightSpecular");
+    color = u("uColor");
+    ambi = u("uAmbi");
+    diff = u("uDiff");
+    spec = u("uSpec");
+    shine = u("uShine");
+  }
+};
+
+// One indexed triangle mesh in GPU buffers: interleaved position + normal.
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, ibo = 0;
+  GLsizei indexCount = 0;
+
+  void upload(const Mesh& m) {
+    Mesh copy;
+    const Mesh* src = &m;
+    if (m.normals.size() != m.positions.size()) {
+      copy = m;
+      copy.computeNormalsIfMissing();
+      src = &copy;
+    }
+    std::vector<float> data;
+    data.reserve(src->positions.size() * 6);
+    for (std::size_t i = 0; i < src->positions.size(); ++i) {
+      const glm::vec3 p = src->positions[i], n = src->normals[i];
+      data.insert(data.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glGenBuffers(1, &ibo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(src->triangles.size() * sizeof(glm::uvec3)),
+                 src->triangles.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glBindVertexArray(0);
+    indexCount = static_cast<GLsizei>(src->triangles.size() * 3);
+  }
+  void release() {
+    if (vao) glDeleteVertexArrays(1, &vao);
+    if (vbo) glDeleteBuffers(1, &vbo);
+    if (ibo) glDeleteBuffers(1, &ibo);
+    vao = vbo = ibo = 0;
+  }
+  void draw() const {
+    glBindVertexArray(vao);
+    glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  LitProgram meshProgram, sphereProgram;
+  GLuint overlayProgram = 0;
+  GLint overlayClip = -1, overlayPointSize = -1;
+  GpuMesh cube;          // impostor proxy of exact spheres
+  GpuMesh gouraudSphere; // stands in for exact spheres in per-vertex mode
+  int gouraudResolution = 0;
+  std::vector<GpuMesh> meshes;  // one per scene object (empty for spheres)
+  GLuint overlayVao = 0, overlayVbo = 0;
+  std::size_t overlayCapacity = 0;
+  std::array<glm::vec3, kMaxLights> lp{}, la{}, ld{}, ls{};
+
+  void setFrameUniforms(const LitProgram& p, const Scene& scene, const DrawOptions& o,
+                        const glm::mat4& clipFromWorld) {
+    glUseProgram(p.id);
+    const Camera& cam = scene.camera;
+    const Model model = o.model.value_or(scene.model);
+    glUniformMatrix4fv(p.clipFromWorld, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+    glUniform3fv(p.eye, 1, glm::value_ptr(cam.position));
+    glUniform1i(p.model, static_cast<int>(model));
+    glUniform1i(p.components, o.components);
+    glUniform3fv(p.sceneAmbient, 1, glm::value_ptr(scene.ambient));
+    const glm::vec3 fwd = cam.forward(), back = -fwd;
+    glUniform3fv(p.infiniteViewer, 1, glm::value_ptr(back));
+    glUniform3fv(p.forward, 1, glm::value_ptr(fwd));
+    glUniform1f(p.nearPlane, cam.near);
+    glUniform1f(p.farPlane, cam.far);
+    const int n = static_cast<int>(scene.lights.size());
+    for (int i = 0; i < n; ++i) {
+      lp[i] = scene.lights[i].position;
+      la[i] = scene.lights[i].ambient;
+      ld[i] = scene.lights[i].diffuse;
+      ls[i] = scene.lights[i].specular;
+    }
+    glUniform1i(p.numLights, n);
+    if (n > 0) {
+      glUniform3fv(p.lightPos, n, glm::value_ptr(lp[0]));
+      glUniform3fv(p.lightAmbient, n, glm::value_ptr(la[0]));
+      glUniform3fv(p.lightDiffuse, n, glm::value_ptr(ld[0]));
+      glUniform3fv(p.lightSpecular, n, glm::value_ptr(ls[0]));
+    }
+    glUniform1i(p.perVertex, o.shading == Shading::PerVertex ? 1 : 0);
+  }
+
+  void setObjectUniforms(const LitProgram& p, const Object& obj, const glm::mat4& M) {
+    const Material& m = obj.material;
+    glUniform3fv(p.color, 1, glm::value_ptr(m.color));
+    glUniform1f(p.ambi, m.ambi);
+    glUniform1f(p.diff, m.diff);
+    glUniform1f(p.spec, m.spec);
+    glUniform1f(p.shine, m.shine);
+    glUniformMatrix4fv(p.worldFromObject, 1, GL_FALSE, glm::value_ptr(M));
+    const glm::mat3 nm = normalMatrix(M);
+    glUniformMatrix3fv(p.normalFromObject, 1, GL_FALSE, glm::value_ptr(nm));
+    if (p.objectFromWorld >= 0) {
+      const glm::mat4 inv = glm::mat4(glm::inverse(glm::dmat4(M)));
+      glUniformMatrix4fv(p.objectFromWorld, 1, GL_FALSE, glm::value_ptr(inv));
+    }
+  }
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
+  Impl& r = *impl_;
+  r.meshProgram.id = buildProgram("mesh", assembleStage(embedded::mesh_vert, true),
+                                  assembleStage(embedded::mesh_frag, true));
+  r.meshProgram.locate();
+  r.sphereProgram.id = buildProgram("sphere", assembleStage(embedded::sphere_vert, true),
+                                    assembleStage(embedded::sphere_frag, true));
+  r.sphereProgram.locate();
+  r.overlayProgram = buildProgram("overlay", assembleStage(embedded::overlay_vert, false),
+                                  assembleStage(embedded::overlay_frag, false));
+  r.overlayClip = glGetUniformLocation(r.overlayProgram, "uClipFromWorld");
+  r.overlayPointSize = glGetUniformLocation(r.overlayProgram, "uPointSize");
+  r.cube.upload(makeCube(2.0f, 1));  // [-1,1]^3 bounds the unit sphere
+  glGenVertexArrays(1, &r.overlayVao);
+  glGenBuffers(1, &r.overlayVbo);
+  glBindVertexArray(r.overlayVao);
+  glBindBuffer(GL_ARRAY_BUFFER, r.overlayVbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex),
+                        reinterpret_cast<const void*>(sizeof(glm::vec3)));
+  glBindVertexArray(0);
+}
+
+Renderer::~Renderer() {
+  Impl& r = *impl_;
+  for (GpuMesh& m : r.meshes) m.release();
+  r.cube.release();
+  r.gouraudSphere.release();
+  glDeleteBuffers(1, &r.overlayVbo);
+  glDeleteVertexArrays(1, &r.overlayVao);
+  glDeleteProgram(r.meshProgram.id);
+  glDeleteProgram(r.sphereProgram.id);
+  glDeleteProgram(r.overlayProgram);
+}
+
+void Renderer::setScene(const Scene& scene) {
+  Impl& r = *impl_;
+  if (scene.lights.size() > static_cast<std::size_t>(kMaxLights))
+    throw InputError("the OpenGL renderer draws at most " + std::to_string(kMaxLights) +
+                     " lights; the scene has " + std::to_string(scene.lights.size()));
+  for (GpuMesh& m : r.meshes) m.release();
+  r.meshes.assign(scene.objects.size(), GpuMesh{});
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (scene.objects[i].kind == Object::Kind::Mesh && !scene.objects[i].mesh.triangles.empty())
+      r.meshes[i].upload(scene.objects[i].mesh);
+}
+
+void Renderer::draw(const Scene& scene, const DrawOptions& o) {
+  Impl& r = *impl_;
+  if (r.meshes.size() != scene.objects.size())
+    throw std::logic_error("Renderer::draw: call setScene after changing the scene's objects");
+  if (o.shading == Shading::PerVertex && r.gouraudResolution != o.sphereResolution) {
+    r.gouraudSphere.release();
+    r.gouraudSphere.upload(makeSphere(1.0f, o.sphereResolution));
+    r.gouraudResolution = o.sphereResolution;
+  }
+  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+  const glm::mat4 clipFromWorld = scene.camera.clipFromView(aspect) * scene.camera.viewFromWorld();
+  glViewport(0, 0, o.width, o.height);
+  glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
+  glPolygonMode(GL_FRONT_AND_BACK, o.wireframe ? GL_LINE : GL_FILL);
+
+  // Meshes (and, per vertex, tessellated stand-ins for the exact spheres).
+  r.setFrameUniforms(r.meshProgram, scene, o, clipFromWorld);
+  glDisable(GL_CULL_FACE);  // two-sided: the side facing the viewer is lit (SPEC §7)
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& obj = scene.objects[i];
+    if (obj.kind == Object::Kind::Mesh) {
+      if (r.meshes[i].indexCount == 0) continue;
+      r.setObjectUniforms(r.meshProgram, obj, obj.worldFromObject);
+      r.meshes[i].draw();
+    } else if (o.shading == Shading::PerVertex) {
+      r.setObjectUniforms(r.meshProgram, obj, obj.worldFromObject);
+      r.gouraudSphere.draw();
+    }
+  }
+  // Exact spheres, per pixel: ray-cast in the fragment shader over the back faces of their
+  // bounding box (front faces culled), writing their true depth.
+  if (o.shading == Shading::PerPixel && !o.wireframe) {
+    r.setFrameUniforms(r.sphereProgram, scene, o, clipFromWorld);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT);
+    // A mirroring transform reverses the proxy's winding: handled per object below.
+    for (const Object& obj : scene.objects) {
+      if (obj.kind != Object::Kind::Sphere) continue;
+      glFrontFace(glm::determinant(glm::mat3(obj.worldFromObject)) < 0.0f ? GL_CW : GL_CCW);
+      r.setObjectUniforms(r.sphereProgram, obj, obj.worldFromObject);
+      r.cube.draw();
+    }
+    glFrontFace(GL_CCW);
+    glDisable(GL_CULL_FACE);
+  } else if (o.wireframe && o.shading == Shading::PerPixel) {
+    // Wireframe of an exact sphere: its tessellated stand-in's edges.
+    if (r.gouraudResolution != o.sphereResolution) {
+      r.gouraudSphere.release();
+      r.gouraudSphere.upload(makeSphere(1.0f, o.sphereResolution));
+      r.gouraudResolution = o.sphereResolution;
+    }
+    for (const Object& obj : scene.objects) {
+      if (obj.kind != Object::Kind::Sphere) continue;
+      r.setObjectUniforms(r.meshProgram, obj, obj.worldFromObject);
+      r.gouraudSphere.draw();
+    }
+  }
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glBindVertexArray(0);
+}
+
+void Renderer::drawOverlay(const Scene& scene, const Overlay& ov, const DrawOptions& o) {
+  Impl& r = *impl_;
+  const std::size_t n = ov.lines.size() + ov.points.size();
+  if (n == 0) return;
+  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+  const glm::mat4 clipFromWorld = scene.camera.clipFromView(aspect) * scene.camera.viewFromWorld();
+  glUseProgram(r.overlayProgram);
+  glUniformMatrix4fv(r.overlayClip, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+  glUniform1f(r.overlayPointSize, ov.pointSize);
+  glBindVertexArray(r.overlayVao);
+  glBindBuffer(GL_ARRAY_BUFFER, r.overlayVbo);
+  const GLsizeiptr bytes = static_cast<GLsizeiptr>(n * sizeof(OverlayVertex));
+  if (n > r.overlayCapacity) {  // grows only; a steady overlay never reallocates
+    glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_DYNAMIC_DRAW);
+    r.overlayCapacity = n;
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(ov.lines.size() * sizeof(OverlayVertex)),
+                  ov.lines.data());
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(ov.lines.size() * sizeof(OverlayVertex)),
+                  static_cast<GLsizeiptr>(ov.points.size() * sizeof(OverlayVertex)), ov.points.data());
+  if (ov.onTop) glDisable(GL_DEPTH_TEST);
+  else glEnable(GL_DEPTH_TEST), glDepthFunc(GL_LEQUAL);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(ov.lines.size()));
+  glDrawArrays(GL_POINTS, static_cast<GLint>(ov.lines.size()), static_cast<GLsizei>(ov.points.size()));
+  glDisable(GL_PROGRAM_POINT_SIZE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glBindVertexArray(0);
+}
+
+Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height) {
+  glGenFramebuffers(1, &fbo_);
+  glGenRenderbuffers(1, &color_);
+  glGenRenderbuffers(1, &depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw GlError("cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
+                  " offscreen framebuffer");
+}
+
+Framebuffer::~Framebuffer() {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteRenderbuffers(1, &color_);
+  glDeleteRenderbuffers(1, &depth_);
+}
+
+void Framebuffer::bind() { glBindFramebuffer(GL_FRAMEBUFFER, fbo_); }
+
+Image Framebuffer::read() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  std::vector<float> rgba(static_cast<std::size_t>(width_) * height_ * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
+  Image img(width_, height_);
+  for (int y = 0; y < height_; ++y)  // OpenGL's row 0 is the bottom
+    for (int x = 0; x < width_; ++x) {
+      const float* p = &rgba[(static_cast<std::size_t>(height_ - 1 - y) * width_ + x) * 4];
+      img.at(x, y) = glm::vec3(p[0], p[1], p[2]);
+    }
+  return img;
+}
+
+Image renderGl(const Scene& scene, const RenderOptions& options, Shading shading) {
+  if (options.width <= 0 || options.height <= 0)
+    throw InputError("image size must be positive, got " + std::to_string(options.width) + "x" +
+                     std::to_string(options.height));
+  static std::unique_ptr<Context> context;
+  static std::unique_ptr<Renderer> renderer;
+  if (!context) context = createHeadlessContext();
+  context->makeCurrent();
+  if (!renderer) renderer = std::make_unique<Renderer>();
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  if (options.width > maxSize || options.height > maxSize)
+    throw InputError("the OpenGL renderer draws at most " + std::to_string(maxSize) + " pixels a side");
+  renderer->setScene(scene);
+  Framebuffer fb(options.width, options.height);
+  fb.bind();
+  DrawOptions d;
+  d.width = options.width;
+  d.height = options.height;
+  d.model = options.model;
+  d.components = options.components;
+  d.shading = shading;
+  renderer->draw(scene, d);
+  Image img = fb.read();
+  renderer->setScene(Scene{});  // release the meshes' buffers
+  return img;
+}
+
+}  // namespace illum::gl

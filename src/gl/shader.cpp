@@ -1,0 +1,94 @@
+#include "shader.h"
+
+#include <sstream>
+#include <vector>
+
+#include "illum/gl/context.h"
+
+namespace illum::gl {
+namespace embedded {
+extern const char* const illumination;
+extern const char* const lighting;
+}  // namespace embedded
+
+std::string assembleStage(const char* body, bool withLighting) {
+  std::string s = "#version 330 core\n#define ILLUM_FN\n";
+  // #line resets keep driver messages pointing into the right file (source string numbers:
+  // 1 = illumination.glsl, 2 = lighting.glsl, 3 = the stage).
+  s += "#line 1 1\n";
+  s += embedded::illumination;
+  if (withLighting) {
+    s += "\n#line 1 2\n";
+    s += embedded::lighting;
+  }
+  s += "\n#line 1 3\n";
+  s += body;
+  return s;
+}
+
+namespace {
+
+// The driver's log on one line: its first message, and how many more lines follow.
+std::string oneLine(const std::string& log) {
+  std::istringstream in(log);
+  std::string first, line;
+  int more = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (first.empty()) first = line;
+    else ++more;
+  }
+  if (more > 0) first += " (+" + std::to_string(more) + " more lines)";
+  return first;
+}
+
+GLuint compile(const std::string& name, GLenum type, const std::string& src) {
+  GLuint s = glCreateShader(type);
+  const char* p = src.c_str();
+  glShaderSource(s, 1, &p, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
+    std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
+    glGetShaderInfoLog(s, len, nullptr, log.data());
+    glDeleteShader(s);
+    throw GlError("shader \"" + name + "\" (" + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                  ") does not compile: " + oneLine(log.data()));
+  }
+  return s;
+}
+
+}  // namespace
+
+GLuint buildProgram(const std::string& name, const std::string& vertex, const std::string& fragment) {
+  const GLuint vs = compile(name, GL_VERTEX_SHADER, vertex);
+  GLuint fs = 0;
+  try {
+    fs = compile(name, GL_FRAGMENT_SHADER, fragment);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  const GLuint p = glCreateProgram();
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
+    std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
+    glGetProgramInfoLog(p, len, nullptr, log.data());
+    glDeleteProgram(p);
+    throw GlError("shader \"" + name + "\" does not link: " + oneLine(log.data()));
+  }
+  return p;
+}
+
+}  // namespace illum::gl

@@ -1,0 +1,16 @@
+#pragma once
+// Shader programs assembled from strings: `#version 330 core`, a prelude, the shared
+// formulas (illumination.glsl), the GLSL lighting loop, then the stage's own code.
+
+#include <epoxy/gl.h>
+
+#include <string>
+
+namespace illum::gl {
+
+/// The full source of a stage: version, prelude, shared formulas, lighting, `body`.
+std::string assembleStage(const char* body, bool withLighting);
+/// Compiles and links a program; throws GlError naming `name` with the driver's log.
+GLuint buildProgram(const std::string& name, const std::string& vertex, const std::string& fragment);
+
+}  // namespace illum::gl
