@@ -5,7 +5,7 @@ include(GoogleTest)
 
 file(GLOB_RECURSE ILLUM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(illum_tests ${ILLUM_TEST_SOURCES})
-target_link_libraries(illum_tests PRIVATE illum::core illum::gl GTest::gtest GTest::gtest_main)
+target_link_libraries(illum_tests PRIVATE illum::core illum::gl PkgConfig::EPOXY GTest::gtest GTest::gtest_main)
 target_include_directories(illum_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(illum_tests PRIVATE
   ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -1,0 +1,197 @@
+// The OpenGL renderer against the CPU renderer and the C++ evaluation of the shared formulas,
+// headless through EGL (Mesa's llvmpipe on a machine without a GPU).
+
+#include <epoxy/gl.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "gl/shader.h"
+#include "illum/gl/context.h"
+#include "illum/gl/renderer.h"
+#include "illum/primitives.h"
+#include "illum/render.h"
+#include "illum/scene_file.h"
+#include "illum/shading/shading.h"
+
+using namespace illum;
+
+namespace {
+
+// Compares two images: fraction of pixels whose channels all differ by at most `tol`/255.
+double fractionWithin(const Image8& a, const Image8& b, int tol, int* worst = nullptr) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  int ok = 0, w = 0;
+  const int n = a.width * a.height;
+  for (int p = 0; p < n; ++p) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.rgb[p * 3 + k]) - int(b.rgb[p * 3 + k])));
+    ok += d <= tol;
+    w = std::max(w, d);
+  }
+  if (worst) *worst = w;
+  return double(ok) / n;
+}
+
+void expectGlMatchesCpu(const Scene& s, int w, int h, std::optional<Model> model = {}) {
+  RenderOptions o(w, h);
+  o.model = model;
+  const Image8 cpu = to8bit(render(s, o));
+  const Image8 gpu = to8bit(gl::renderGl(s, o));
+  int worst = 0;
+  const double f = fractionWithin(cpu, gpu, 3, &worst);
+  EXPECT_GE(f, 0.99) << "worst " << worst;
+}
+
+const char* kScenes[] = {"scenes/sphere.json", "scenes/primitives.json", "scenes/two-lights.json",
+                         "scenes/decompose.json"};
+
+}  // namespace
+
+TEST(GlParity, SharedFormulasEvaluatedByGlslEqualTheCpp) {
+  // A fragment shader evaluates illum_specular / illum_diffuse over a grid of
+  // (N·w, −u·w_r, shine) in the same configuration as the C++ below.
+  gl::renderGl(Scene{}, RenderOptions(1, 1));  // makes the shared headless context current
+  const char* body = R"(
+    out vec4 fragColor;
+    uniform int uModel;
+    void main() {
+      float nw = (floor(gl_FragCoord.x) + 0.5) / 32.0;         // cos of incidence in (0,1)
+      float rv = (floor(gl_FragCoord.y) + 0.5) / 32.0 * 2.0 - 1.0;  // -u.w_r in (-1,1)
+      float shine = 0.99 * (float(int(floor(gl_FragCoord.x)) % 4) + 0.5) / 4.0;
+      vec3 N = vec3(0.0, 0.0, 1.0);
+      vec3 w = vec3(sqrt(1.0 - nw * nw), 0.0, nw);
+      vec3 wr = illum_mirror(N, w);
+      // v at angle acos(rv) from w_r, in the plane of w_r and y.
+      vec3 side = vec3(0.0, 1.0, 0.0);
+      vec3 v = rv * wr + sqrt(max(0.0, 1.0 - rv * rv)) * side;
+      vec3 s = illum_specular(uModel, N, w, v, vec3(0.3, 0.6, 0.9), 0.8, shine, vec3(1.0));
+      vec3 d = illum_diffuse(N, w, vec3(0.3, 0.6, 0.9), 0.7, vec3(1.0));
+      fragColor = vec4(s.x, s.z, d.y, 1.0);
+    })";
+  const char* vert = R"(
+    void main() {
+      vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
+      gl_Position = vec4(p, 0.0, 1.0);
+    })";
+  const GLuint prog = gl::buildProgram("parity", gl::assembleStage(vert, false), gl::assembleStage(body, false));
+  GLuint vao = 0;
+  glGenVertexArrays(1, &vao);
+  for (int model = 0; model < 4; ++model) {
+    gl::Framebuffer fb(32, 32);
+    fb.bind();
+    glViewport(0, 0, 32, 32);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(prog);
+    glUniform1i(glGetUniformLocation(prog, "uModel"), model);
+    glBindVertexArray(vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    const Image img = fb.read();
+    double worst = 0.0;
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x) {
+        const float nw = (x + 0.5f) / 32.0f, rv = (y + 0.5f) / 32.0f * 2.0f - 1.0f;
+        const float shine = 0.99f * ((x % 4) + 0.5f) / 4.0f;
+        const glm::vec3 N(0, 0, 1), w(std::sqrt(1 - nw * nw), 0, nw);
+        const glm::vec3 wr = glsl::illum_mirror(N, w);
+        const glm::vec3 v = rv * wr + std::sqrt(std::max(0.0f, 1 - rv * rv)) * glm::vec3(0, 1, 0);
+        const glm::vec3 col(0.3f, 0.6f, 0.9f);
+        const glm::vec3 s = glsl::illum_specular(model, N, w, v, col, 0.8f, shine, glm::vec3(1));
+        const glm::vec3 d = glsl::illum_diffuse(N, w, col, 0.7f, glm::vec3(1));
+        const glm::vec3 g = img.at(x, 31 - y);  // read() puts row 0 at the top
+        worst = std::max({worst, double(std::abs(g.x - s.x)), double(std::abs(g.y - s.z)),
+                          double(std::abs(g.z - d.y))});
+      }
+    EXPECT_LT(worst, 1e-4) << "model " << model;
+  }
+  glDeleteVertexArrays(1, &vao);
+  glDeleteProgram(prog);
+}
+
+TEST(GlParity, ReferenceScenesEqualTheCpuImage) {
+  for (const char* name : kScenes) {
+    SCOPED_TRACE(name);
+    const Scene s = loadScene(std::string(ILLUM_SOURCE_DIR) + "/" + name);
+    expectGlMatchesCpu(s, 320, 240);
+  }
+}
+
+TEST(GlParity, EveryModelEqualsTheCpuImage) {
+  const Scene s = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/primitives.json");
+  for (Model m : {Model::Course, Model::OpenGL, Model::Phong, Model::BlinnPhong}) {
+    SCOPED_TRACE(modelName(m));
+    expectGlMatchesCpu(s, 240, 180, m);
+  }
+}
+
+TEST(GlParity, TransformedSpheresNearPlaneAndManyLights) {
+  Scene s;
+  s.camera.position = glm::vec3(2.0f, -3.0f, 1.0f);
+  s.camera.near = 2.5f;  // cuts into the first ellipsoid: its inside shows
+  Object e = Object::sphere(glm::vec3(0.0f), 1.0f, Material(glm::vec3(0.9f, 0.5f, 0.2f), 0.1f, 0.6f, 0.5f, 0.7f));
+  e.worldFromObject = glm::mat4(glm::vec4(1.5f, 0, 0, 0), glm::vec4(0, 0.7f, 0.3f, 0),
+                                glm::vec4(0, 0, 1.0f, 0), glm::vec4(0, 0, 0, 1));
+  s.objects.push_back(e);
+  s.objects.push_back(Object::sphere(glm::vec3(-1.5f, 2.0f, 0.5f), 0.8f, Material()));
+  s.lights.clear();
+  for (int i = 0; i < 8; ++i) {  // at least 8 lights
+    PointLight l;
+    l.position = glm::vec3(4.0f * std::cos(i * 0.8f), 4.0f * std::sin(i * 0.8f), 2.0f + i * 0.3f);
+    l.diffuse = l.specular = glm::vec3(0.15f + 0.05f * i, 0.2f, 0.25f);
+    s.lights.push_back(l);
+  }
+  expectGlMatchesCpu(s, 200, 150);
+}
+
+TEST(GlParity, PerVertexDiffersFromPerPixelWhereTheoryPredicts) {
+  // A coarse sphere (12 segments) with a sharp highlight: Gouraud interpolation between
+  // vertices cannot reproduce a highlight smaller than a facet, so the two differ there;
+  // far from the highlight, on a diffuse-only material, they nearly agree.
+  Scene s;
+  Object coarse = Object::meshObject(makeSphere(1.0f, 12), Material(glm::vec3(0.2f, 0.4f, 0.9f), 0.1f, 0.6f, 0.8f, 0.95f));
+  s.objects.push_back(coarse);
+  const RenderOptions o(160, 120);
+  const Image8 pix = to8bit(gl::renderGl(s, o, gl::Shading::PerPixel));
+  const Image8 ver = to8bit(gl::renderGl(s, o, gl::Shading::PerVertex));
+  // At the image centre the ray meets the sphere where N, w and v coincide: the per-pixel
+  // highlight is at its peak there; Gouraud only sees it at vertices.
+  const int cx = 80, cy = 60;
+  int dmax = 0;
+  for (int k = 0; k < 3; ++k) dmax = std::max(dmax, std::abs(pix.at(cx, cy)[k] - ver.at(cx, cy)[k]));
+  EXPECT_GT(dmax, 20) << "the highlight should differ strongly between the two modes";
+  // Per-pixel equals the CPU renderer on the same coarse mesh.
+  EXPECT_GE(fractionWithin(pix, to8bit(render(s, o)), 3), 0.99);
+  // A diffuse-only material: per-vertex stays close to per-pixel everywhere but at facet edges.
+  s.objects[0].material = Material(glm::vec3(0.2f, 0.4f, 0.9f), 0.1f, 0.8f, 0.0f, 0.5f);
+  const Image8 pd = to8bit(gl::renderGl(s, o, gl::Shading::PerPixel));
+  const Image8 vd = to8bit(gl::renderGl(s, o, gl::Shading::PerVertex));
+  EXPECT_GE(fractionWithin(pd, vd, 12), 0.98);
+}
+
+TEST(GlErrors, BrokenShaderGivesAOneLineErrorWithTheDriverLog) {
+  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  try {
+    gl::buildProgram("broken", gl::assembleStage("void main() { gl_Position = vec4(undefinedThing); }", false),
+                     gl::assembleStage("out vec4 c; void main() { c = vec4(1.0); }", false));
+    FAIL() << "a broken shader must throw";
+  } catch (const gl::GlError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("shader \"broken\" (vertex) does not compile"), std::string::npos) << m;
+    EXPECT_NE(m.find("undefinedThing"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+TEST(GlErrors, ForcingAMissingPlatformIsAClearError) {
+  setenv("ILLUM_EGL_PLATFORM", "bogus", 1);
+  try {
+    gl::createHeadlessContext();
+    FAIL();
+  } catch (const gl::GlError& e) {
+    EXPECT_NE(std::string(e.what()).find("ILLUM_EGL_PLATFORM"), std::string::npos);
+  }
+  unsetenv("ILLUM_EGL_PLATFORM");
+}
