@@ -70,9 +70,14 @@ add_library(illum::gl ALIAS illum_gl)
 target_include_directories(illum_gl PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(illum_gl PUBLIC illum::core PRIVATE PkgConfig::EPOXY)
 
-# --- the command line ---
-add_executable(illum apps/illum/main.cpp apps/illum/commands.cpp)
-target_link_libraries(illum PRIVATE illum::core illum::gl CLI11::CLI11)
+# --- the command line, with the viewer (GLFW + Dear ImGui; ImGui stays out of the library) ---
+find_package(glfw3 3.3 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+target_link_libraries(illum_gl PRIVATE glfw)
+file(GLOB ILLUM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/viewer/*.cpp)
+add_executable(illum apps/illum/main.cpp apps/illum/commands.cpp ${ILLUM_VIEWER_SOURCES})
+target_include_directories(illum PRIVATE ${CMAKE_SOURCE_DIR}/apps)
+target_link_libraries(illum PRIVATE illum::core illum::gl CLI11::CLI11 PkgConfig::IMGUI PkgConfig::EPOXY glfw)
 
 option(ILLUM_BUILD_EXAMPLES "Build the examples" ON)
 if(ILLUM_BUILD_EXAMPLES)

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "viewer/viewer.h"
 
 namespace {
 
@@ -57,6 +58,19 @@ int main(int argc, char** argv) {
   decompose->add_option("scene", decomposeScene, "scene file (JSON)")->required();
   addImageOptions(decompose, decomposeArgs, true, 400, 300);
 
+  illum::viewer::ViewerOptions viewArgs;
+  CLI::App* view = app.add_subcommand("view", "open a scene in the interactive viewer (OpenGL, "
+                                      "libg3x's mouse and keys; ? in the window lists them)");
+  view->add_option("scene", viewArgs.scenePath, "scene file (JSON)")->required();
+  view->add_option("--width", viewArgs.width, "width of the 3D view in pixels (default 800)");
+  view->add_option("--height", viewArgs.height, "height of the 3D view in pixels (default 600)");
+  view->add_option("--frames", viewArgs.frames, "draw N frames, then exit (for scripts and tests)");
+  view->add_option("--screenshot", viewArgs.screenshot,
+                   "with --frames: save the 3D view alone (W x H, no panels) to this PNG");
+  view->add_flag("!--no-panels", viewArgs.panels, "hide the side panels");
+  view->add_flag("--print-state", viewArgs.printState,
+                 "at exit, print the camera, lights and toggles as JSON (for scripts)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -80,6 +94,14 @@ int main(int argc, char** argv) {
   if (figure->parsed()) {
     mark(figure, figureArgs);
     return illum::app::figure(figureName, figureArgs);
+  }
+  if (view->parsed()) {
+    if (viewArgs.width <= 0 || viewArgs.height <= 0 || viewArgs.frames < 0) {
+      std::fprintf(stderr, "illum: --width and --height must be positive and --frames >= 0\n");
+      return 1;
+    }
+    if (!viewArgs.screenshot.empty() && viewArgs.frames == 0) viewArgs.frames = 1;
+    return illum::viewer::run(viewArgs);
   }
   mark(decompose, decomposeArgs);
   return illum::app::decompose(decomposeScene, decomposeArgs);

@@ -38,6 +38,8 @@ Image8 to8bit(const Image& img, bool srgb = false);
 /// Writes a PNG atomically (temporary file in the same folder, then rename); throws
 /// InputError if the file cannot be written. Nothing is left behind on failure.
 void writePng(const Image8& img, const std::string& path);
+/// Writes a JPEG (quality 1..100, default 95) atomically, like writePng.
+void writeJpeg(const Image8& img, const std::string& path, int quality = 95);
 /// Reads a PNG (or any format stb_image reads) into 8-bit RGB; throws InputError.
 Image8 readImage8(const std::string& path);
 

@@ -31,7 +31,7 @@ float srgbEncode(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
-struct PngSink {
+struct PngSink {  // an stb write callback target that remembers failures
   std::FILE* file;
   bool failed = false;
 };
@@ -56,15 +56,16 @@ Image8 to8bit(const Image& img, bool srgb) {
   return out;
 }
 
-void writePng(const Image8& img, const std::string& path) {
-  // Temporary file beside the target, then rename: a reader never sees half a PNG and a
-  // failure leaves the old file (if any) untouched.
+namespace {
+// Writes through `encode` into a temporary file beside `path`, then renames it: a reader never
+// sees half an image and a failure leaves an older file at `path` untouched.
+template <class Encode>
+void writeAtomically(const std::string& path, Encode encode) {
   std::string tmpl = path + ".tmp-XXXXXX";
   std::vector<char> buf(tmpl.begin(), tmpl.end());
   buf.push_back('\0');
   const int fd = mkstemp(buf.data());
-  if (fd < 0)
-    throw InputError(path + ": cannot write file: " + std::strerror(errno));
+  if (fd < 0) throw InputError(path + ": cannot write file: " + std::strerror(errno));
   const std::string tmp(buf.data());
   std::FILE* f = fdopen(fd, "wb");
   if (!f) {
@@ -72,10 +73,8 @@ void writePng(const Image8& img, const std::string& path) {
     std::remove(tmp.c_str());
     throw InputError(path + ": cannot write file: " + std::strerror(errno));
   }
-  stbi_write_png_compression_level = 1;
   PngSink sink{f};
-  const int ok = stbi_write_png_to_func(writeCallback, &sink, img.width, img.height, 3,
-                                        img.rgb.data(), img.width * 3);
+  const int ok = encode(&sink);
   const bool bad = !ok || sink.failed;
   if (std::fclose(f) != 0 || bad) {
     std::remove(tmp.c_str());
@@ -87,6 +86,22 @@ void writePng(const Image8& img, const std::string& path) {
     std::remove(tmp.c_str());
     throw InputError(path + ": cannot write file: " + std::strerror(e));
   }
+}
+}  // namespace
+
+void writePng(const Image8& img, const std::string& path) {
+  stbi_write_png_compression_level = 1;  // fast: large renders are written in a blink
+  writeAtomically(path, [&](PngSink* sink) {
+    return stbi_write_png_to_func(writeCallback, sink, img.width, img.height, 3, img.rgb.data(),
+                                  img.width * 3);
+  });
+}
+
+void writeJpeg(const Image8& img, const std::string& path, int quality) {
+  writeAtomically(path, [&](PngSink* sink) {
+    return stbi_write_jpg_to_func(writeCallback, sink, img.width, img.height, 3, img.rgb.data(),
+                                  quality);
+  });
 }
 
 Image8 readImage8(const std::string& path) {

@@ -22,14 +22,50 @@ std::string formatLocation(const std::string& name, Location loc) {
 
 const char* typeName(Value::Type type) {
   switch (type) {
-    case Value::Type::Null: return "null";
-    case Value::Type::Bool: return "boolean";
-    case Value::Type::Number: return "number";
-    case Value::Type::String: return "string";
-    case Value::Type::Array: return "array";
-    case Value::Type::Object: return "object";
+    case Value::Type::Null:
+      return "null";
+    case Value::Type::Bool:
+      return "boolean";
+    case Value::Type::Number:
+      return "number";
+    case Value::Type::String:
+      return "string";
+    case Value::Type::Array:
+      return "array";
+    case Value::Type::Object:
+      return "object";
   }
   return "?";
+}
+
+std::string quote(const std::string& s) {
+  constexpr std::size_t kMax = 60;
+  std::string out = "\"";
+  std::size_t chars = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if ((c & 0xC0u) != 0x80u && ++chars > kMax) {
+      out += "...";
+      break;
+    }
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned>(c));
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
 }
 
 // --- Value -------------------------------------------------------------------------------
@@ -187,7 +223,8 @@ class Parser {
     skipSpace();
     Value v = parseValue(0, "expected a JSON value");
     skipSpace();
-    if (pos_ < s_.size()) fail(here(), "expected end of input after the JSON value, got " + describeHere());
+    if (pos_ < s_.size())
+      fail(here(), "expected end of input after the JSON value, got " + describeHere());
     return v;
   }
 
@@ -252,14 +289,26 @@ class Parser {
   Value parseValue(int depth, const char* expectation) {
     const Location loc = here();
     switch (peek()) {
-      case '{': return parseObject(depth + 1);
-      case '[': return parseArray(depth + 1);
-      case '"': return Value::makeString(parseString(), loc);
+      case '{':
+        return parseObject(depth + 1);
+      case '[':
+        return parseArray(depth + 1);
+      case '"':
+        return Value::makeString(parseString(), loc);
       case '-':
-      case '0': case '1': case '2': case '3': case '4':
-      case '5': case '6': case '7': case '8': case '9':
+      case '0':
+      case '1':
+      case '2':
+      case '3':
+      case '4':
+      case '5':
+      case '6':
+      case '7':
+      case '8':
+      case '9':
         return parseNumber();
-      default: break;
+      default:
+        break;
     }
     if (matchWord("true")) return Value::makeBool(true, loc);
     if (matchWord("false")) return Value::makeBool(false, loc);
@@ -298,7 +347,8 @@ class Parser {
         advance();
         return array;
       }
-      if (peek() != ',') fail(here(), "expected ',' or ']' after an array element, got " + describeHere());
+      if (peek() != ',')
+        fail(here(), "expected ',' or ']' after an array element, got " + describeHere());
       advance();
       skipSpace();
       array.append(parseValue(depth, "expected a JSON value after ','"));
@@ -323,10 +373,12 @@ class Parser {
       std::string key = parseString();
       const auto [it, fresh] = seen.emplace(key, keyLoc);
       if (!fresh)
-        fail(keyLoc, "duplicate key \"" + key + "\" (first at " + std::to_string(it->second.line) +
-                         ":" + std::to_string(it->second.column) + ")");
+        fail(keyLoc, "duplicate key " + quote(key) + " (first at " +
+                         std::to_string(it->second.line) + ":" + std::to_string(it->second.column) +
+                         ")");
       skipSpace();
-      if (peek() != ':') fail(here(), "expected ':' after key \"" + key + "\", got " + describeHere());
+      if (peek() != ':')
+        fail(here(), "expected ':' after key " + quote(key) + ", got " + describeHere());
       advance();
       skipSpace();
       Value v = parseValue(depth, "expected a JSON value after ':'");
@@ -337,7 +389,8 @@ class Parser {
         return object;
       }
       if (peek() != ',')
-        fail(here(), "expected ',' or '}' after the value of \"" + key + "\", got " + describeHere());
+        fail(here(),
+             "expected ',' or '}' after the value of " + quote(key) + ", got " + describeHere());
       object.addMember(std::move(key), keyLoc, std::move(v));
       advance();
       skipSpace();
@@ -351,10 +404,14 @@ class Parser {
     for (int k = 0; k < 4; ++k) {
       const char c = peek();
       unsigned d;
-      if (c >= '0' && c <= '9') d = static_cast<unsigned>(c - '0');
-      else if (c >= 'a' && c <= 'f') d = static_cast<unsigned>(c - 'a' + 10);
-      else if (c >= 'A' && c <= 'F') d = static_cast<unsigned>(c - 'A' + 10);
-      else fail(here(), "expected 4 hex digits after \\u, got " + describeHere());
+      if (c >= '0' && c <= '9')
+        d = static_cast<unsigned>(c - '0');
+      else if (c >= 'a' && c <= 'f')
+        d = static_cast<unsigned>(c - 'a' + 10);
+      else if (c >= 'A' && c <= 'F')
+        d = static_cast<unsigned>(c - 'A' + 10);
+      else
+        fail(here(), "expected 4 hex digits after \\u, got " + describeHere());
       u = u * 16 + d;
       advance();
     }
@@ -377,14 +434,30 @@ class Parser {
         advance();
         const char e = peek();
         switch (e) {
-          case '"': out += '"'; break;
-          case '\\': out += '\\'; break;
-          case '/': out += '/'; break;
-          case 'b': out += '\b'; break;
-          case 'f': out += '\f'; break;
-          case 'n': out += '\n'; break;
-          case 'r': out += '\r'; break;
-          case 't': out += '\t'; break;
+          case '"':
+            out += '"';
+            break;
+          case '\\':
+            out += '\\';
+            break;
+          case '/':
+            out += '/';
+            break;
+          case 'b':
+            out += '\b';
+            break;
+          case 'f':
+            out += '\f';
+            break;
+          case 'n':
+            out += '\n';
+            break;
+          case 'r':
+            out += '\r';
+            break;
+          case 't':
+            out += '\t';
+            break;
           case 'u': {
             advance();
             std::uint32_t cp = parseHex4();
@@ -406,8 +479,10 @@ class Parser {
             continue;  // parseHex4 consumed the digits
           }
           default:
-            fail(escLoc, "expected an escape (one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX) after '\\', got " +
-                             describeHere());
+            fail(escLoc,
+                 "expected an escape (one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX) after "
+                 "'\\', got " +
+                     describeHere());
         }
         advance();
         continue;

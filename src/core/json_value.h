@@ -70,7 +70,7 @@ class Value {
   static Value makeBool(bool b, Location loc = {});
   static Value makeNumber(double n, Location loc = {});
   static Value makeString(std::string s, Location loc = {});
-  void append(Value v);                                   ///< arrays only
+  void append(Value v);                                       ///< arrays only
   void addMember(std::string key, Location keyLoc, Value v);  ///< objects only
 
  private:
@@ -89,6 +89,10 @@ struct Member {
   Location keyLocation;  ///< where the key's opening quote is
   Value value;
 };
+
+/// `s` in double quotes for a one-line message: control characters, quotes and
+/// backslashes escaped as in JSON, and cut (with "...") after about 60 characters.
+std::string quote(const std::string& s);
 
 /// "null", "boolean", "number", "string", "array" or "object".
 const char* typeName(Value::Type type);

@@ -6,17 +6,18 @@
 
 #include "illum/mesh_file.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <cerrno>
 #include <exception>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -41,7 +42,9 @@ glm::mat4 toGlm(const aiMatrix4x4& m) {
   return g;
 }
 
-bool isFinite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool isFinite(glm::vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // Accumulates the triangles of a scene into one mesh.
 class Merger {
@@ -54,7 +57,8 @@ class Merger {
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
       if (!node->mMeshes) break;
       const unsigned index = node->mMeshes[k];
-      if (index < scene_.mNumMeshes && scene_.mMeshes) addMesh(scene_.mMeshes[index], worldFromNode);
+      if (index < scene_.mNumMeshes && scene_.mMeshes)
+        addMesh(scene_.mMeshes[index], worldFromNode);
     }
     for (unsigned k = 0; k < node->mNumChildren; ++k)
       if (node->mChildren) addNode(node->mChildren[k], worldFromNode, depth + 1);
@@ -82,7 +86,8 @@ class Merger {
     const glm::mat3 linear(worldFromMesh);
     const float det = glm::determinant(linear);
     const bool normalsUsable = std::isfinite(det) && std::fabs(det) > 1e-30f;
-    const glm::mat3 normalFromMesh = normalsUsable ? glm::transpose(glm::inverse(linear)) : glm::mat3(1.0f);
+    const glm::mat3 normalFromMesh =
+        normalsUsable ? glm::transpose(glm::inverse(linear)) : glm::mat3(1.0f);
     const bool mirrored = det < 0.0f;  // a mirroring transform flips the winding
 
     for (unsigned i = 0; i < m->mNumVertices; ++i) {
@@ -124,7 +129,8 @@ class Merger {
     if (!any) return;
     std::vector<glm::vec3> sum(positions.size(), glm::vec3(0.0f));
     for (const glm::uvec3& t : triangles) {
-      const glm::vec3 n = glm::cross(positions[t.y] - positions[t.x], positions[t.z] - positions[t.x]);
+      const glm::vec3 n =
+          glm::cross(positions[t.y] - positions[t.x], positions[t.z] - positions[t.x]);
       if (!isFinite(n)) continue;
       for (int k = 0; k < 3; ++k) sum[t[k]] += n;
     }
@@ -187,7 +193,8 @@ bool toCount(const std::string& w, std::uint64_t& n) {
 // OFF and PLY headers declare element counts, and assimp allocates what they declare before
 // reading: a 300-byte OFF file claiming 3·10^11 vertices takes minutes to fail. Reject
 // headers that declare more elements than the file could hold, before assimp sees them.
-void checkDeclaredCounts(const std::string& path, const std::string& head, std::uintmax_t fileSize) {
+void checkDeclaredCounts(const std::string& path, const std::string& head,
+                         std::uintmax_t fileSize) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   const auto tooMany = [&](std::uint64_t count, const std::string& what) {
@@ -208,7 +215,6 @@ void checkDeclaredCounts(const std::string& path, const std::string& head, std::
   } else if (ext == ".ply") {
     const std::size_t end = head.find("end_header");
     if (head.compare(0, 3, "ply") != 0 || end == std::string::npos) return;
-    const std::vector<std::string> w = words(head.substr(0, end), 100000, false);
     bool binary = false;
     // Each element's smallest size: 1 byte per property in binary files (a list may be
     // empty but has its count), 2 per property in ASCII files ("0 ").
@@ -218,22 +224,34 @@ void checkDeclaredCounts(const std::string& path, const std::string& head, std::
     std::string name;
     const auto flush = [&]() {
       if (count == 0) return;
-      const std::uint64_t per = static_cast<std::uint64_t>(std::max(properties, 1)) * (binary ? 1 : 2);
+      const std::uint64_t per =
+          static_cast<std::uint64_t>(std::max(properties, 1)) * (binary ? 1 : 2);
       if (count > fileSize / per) tooMany(count, "\"" + name + "\" elements");
       minBytes += count * per;
     };
-    for (std::size_t i = 0; i < w.size(); ++i) {
-      if (w[i] == "format" && i + 1 < w.size()) binary = w[i + 1] != "ascii";
-      if (w[i] == "element" && i + 2 < w.size()) {
+    // Header lines: "format ascii 1.0", "element vertex 8", "property float x", "comment ...".
+    std::size_t lineStart = 0;
+    while (lineStart < end) {
+      std::size_t lineEnd = head.find('\n', lineStart);
+      if (lineEnd == std::string::npos || lineEnd > end) lineEnd = end;
+      const std::vector<std::string> w =
+          words(head.substr(lineStart, lineEnd - lineStart), 3, false);
+      lineStart = lineEnd + 1;
+      if (w.empty()) continue;
+      if (w[0] == "format" && w.size() > 1) binary = w[1] != "ascii";
+      if (w[0] == "element" && w.size() > 2) {
         flush();
-        name = w[i + 1];
+        name = w[1];
         properties = 0;
-        if (!toCount(w[i + 2], count)) count = 0;
+        if (!toCount(w[2], count)) count = 0;
       }
-      if (w[i] == "property") ++properties;
+      if (w[0] == "property") ++properties;
     }
     flush();
-    if (minBytes > fileSize) tooMany(minBytes, "bytes of elements");
+    if (minBytes > fileSize)
+      throw InputError(path + ": the header declares elements needing at least " +
+                       std::to_string(minBytes) + " bytes, more than the file's " +
+                       std::to_string(fileSize));
   }
 }
 
@@ -243,7 +261,8 @@ Mesh loadMesh(const std::string& path) {
   // Say why a file cannot be read before assimp reports it in its own words.
   {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": cannot read file: is a directory");
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError(path + ": cannot read file: is a directory");
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) throw InputError(path + ": cannot read file: " + std::strerror(errno));
     std::string head(65536, '\0');
@@ -292,7 +311,8 @@ Mesh loadMesh(const std::string& path) {
   if (merger.tooLarge) throw InputError(path + ": too many vertices (more than 2^32)");
   if (merger.triangles.empty())
     throw InputError(path + ": no triangles in the file (points and lines are ignored)");
-  if (merger.nonFinite) throw InputError(path + ": vertex coordinates are not finite (NaN or infinity)");
+  if (merger.nonFinite)
+    throw InputError(path + ": vertex coordinates are not finite (NaN or infinity)");
   merger.repairNormals();
 
   Mesh mesh;

@@ -34,9 +34,12 @@ using json::Member;
 using json::Value;
 
 constexpr float kPi = 3.14159265358979323846f;
-constexpr int kMaxResolution = 4096;   // 4096 segments: ~16 M triangles for a sphere
-constexpr int kMaxDepth = 1000;        // raytrace.depth
-constexpr int kMaxSamples = 65536;     // raytrace.samples
+// Largest resolutions: ~17 M triangles for a sphere or torus at 4096, ~13 M for a cube at
+// 1024 (6 faces of 1024 x 1024 quads), so that a typo cannot exhaust the memory.
+constexpr int kMaxRoundResolution = 4096;
+constexpr int kMaxGridResolution = 1024;
+constexpr int kMaxDepth = 1000;     // raytrace.depth
+constexpr int kMaxSamples = 65536;  // raytrace.samples
 
 // Shortest decimal form of a number, for messages ("1.5", "-2", "1e+300").
 std::string num(double v) {
@@ -45,7 +48,7 @@ std::string num(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(const std::string& s) { return json::quote(s); }
 
 std::string joinNames(const std::vector<const char*>& names) {
   std::string out;
@@ -56,7 +59,7 @@ std::string joinNames(const std::vector<const char*>& names) {
   return out;
 }
 
-const std::vector<const char*> kShapes = {"sphere", "cube", "cylinder", "cone",
+const std::vector<const char*> kShapes = {"sphere", "cube",  "cylinder", "cone",
                                           "torus",  "plane", "mesh"};
 const std::vector<const char*> kModels = {"course", "opengl", "phong", "blinn-phong"};
 
@@ -98,7 +101,8 @@ class SceneReader {
 
   [[noreturn]] void wrongType(const Value& v, const std::string& field,
                               const std::string& expected) const {
-    fail(v.location(), quoted(field) + " must be " + expected + ", got " + json::typeName(v.type()));
+    fail(v.location(),
+         quoted(field) + " must be " + expected + ", got " + json::typeName(v.type()));
   }
 
   // Rejects keys not in `allowed` ("comment" is accepted everywhere, as a string).
@@ -139,14 +143,16 @@ class SceneReader {
     if (!v.isNumber()) wrongType(v, field, "a number");
     const double d = v.asNumber();
     if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<float>::max())
-      fail(v.location(), quoted(field) + " must be a finite number (at most 3.4e38 in magnitude), got " + num(d));
+      fail(v.location(),
+           quoted(field) + " must be a finite number (at most 3.4e38 in magnitude), got " + num(d));
     return static_cast<float>(d);
   }
 
   float numberIn(const Value& v, const std::string& field, float lo, float hi) const {
     const float x = number(v, field);
     if (!(x >= lo && x <= hi))
-      fail(v.location(), quoted(field) + " must be in [" + num(lo) + "," + num(hi) + "], got " + num(v.asNumber()));
+      fail(v.location(), quoted(field) + " must be in [" + num(lo) + "," + num(hi) + "], got " +
+                             num(v.asNumber()));
     return x;
   }
 
@@ -165,7 +171,8 @@ class SceneReader {
   int integer(const Value& v, const std::string& field, int lo, int hi) const {
     if (!v.isNumber()) wrongType(v, field, "an integer");
     const double d = v.asNumber();
-    if (std::floor(d) != d) fail(v.location(), quoted(field) + " must be an integer, got " + num(d));
+    if (std::floor(d) != d)
+      fail(v.location(), quoted(field) + " must be an integer, got " + num(d));
     if (d < lo || d > hi)
       fail(v.location(), quoted(field) + " must be in [" + std::to_string(lo) + "," +
                              std::to_string(hi) + "], got " + num(d));
@@ -225,7 +232,8 @@ class SceneReader {
     const Member* position = v.findMember("position");
     const Member* spherical = nullptr;
     for (const char* key : {"theta", "phi", "dist"})
-      if (const Member* m = v.findMember(key); m && (!spherical || before(m->keyLocation, spherical->keyLocation)))
+      if (const Member* m = v.findMember(key);
+          m && (!spherical || before(m->keyLocation, spherical->keyLocation)))
         spherical = m;
     if (position && spherical)
       fail(spherical->keyLocation, "camera " + quoted(spherical->key) +
@@ -252,8 +260,8 @@ class SceneReader {
     if (const Value* x = v.find("far")) cam.far = number(*x, "far");
     if (!(cam.far > cam.near)) {
       const Value* at = v.find("far") ? v.find("far") : v.find("near");
-      fail(at->location(), "\"far\" (" + num(cam.far) + ") must be greater than \"near\" (" +
-                               num(cam.near) + ")");
+      fail(at->location(),
+           "\"far\" (" + num(cam.far) + ") must be greater than \"near\" (" + num(cam.near) + ")");
     }
     const Value* up = v.find("up");
     if (up) cam.up = nonZeroVec3(*up, "up");
@@ -322,8 +330,9 @@ class SceneReader {
 
   Material material(const Value& v) const {
     expectObject(v, "material");
-    checkKeys(v, {"color", "ambi", "diff", "spec", "shine", "alpha", "reflection", "transparency", "ior"},
-              "\"material\"");
+    checkKeys(
+        v, {"color", "ambi", "diff", "spec", "shine", "alpha", "reflection", "transparency", "ior"},
+        "\"material\"");
     Material m;
     if (const Value* x = v.find("color")) m.color = color(*x, "color");
     if (const Value* x = v.find("ambi")) m.ambi = numberIn(*x, "ambi", 0.0f, 1.0f);
@@ -331,7 +340,8 @@ class SceneReader {
     if (const Value* x = v.find("spec")) m.spec = numberIn(*x, "spec", 0.0f, 1.0f);
     if (const Value* x = v.find("shine")) m.shine = numberIn(*x, "shine", 0.0f, 1.0f);
     if (const Value* x = v.find("alpha")) m.alpha = numberIn(*x, "alpha", 0.0f, 1.0f);
-    if (const Value* x = v.find("reflection")) m.reflection = numberIn(*x, "reflection", 0.0f, 1.0f);
+    if (const Value* x = v.find("reflection"))
+      m.reflection = numberIn(*x, "reflection", 0.0f, 1.0f);
     if (const Value* x = v.find("transparency"))
       m.transparency = numberIn(*x, "transparency", 0.0f, 1.0f);
     if (const Value* x = v.find("ior")) m.ior = positive(*x, "ior");
@@ -358,12 +368,15 @@ class SceneReader {
     int steps = 0;
     for (const Member& mb : v.members()) steps += mb.key != "comment";
     if (singleStep && steps != 1)
-      fail(v.location(), "each step of a \"transform\" array must have exactly one of: translate, "
-                         "rotate, scale, matrix; got " + std::to_string(steps));
+      fail(v.location(),
+           "each step of a \"transform\" array must have exactly one of: translate, "
+           "rotate, scale, matrix; got " +
+               std::to_string(steps));
     if (const Member* mx = v.findMember("matrix")) {
       if (steps > 1)
-        fail(mx->keyLocation, "\"matrix\" cannot be combined with \"translate\", \"rotate\" or "
-                              "\"scale\" in one transform object");
+        fail(mx->keyLocation,
+             "\"matrix\" cannot be combined with \"translate\", \"rotate\" or "
+             "\"scale\" in one transform object");
       return matrix(mx->value);
     }
     glm::mat4 t(1.0f), r(1.0f), s(1.0f);
@@ -378,13 +391,15 @@ class SceneReader {
     glm::vec3 axis(0.0f, 0.0f, 1.0f);
     if (v.isArray()) {
       if (v.items().size() != 4)
-        fail(v.location(), "\"rotate\" must be an object {\"angle\", \"axis\"} or an array "
-                           "[angle, ax, ay, az] of 4 numbers, got an array of " +
-                               std::to_string(v.items().size()));
+        fail(v.location(),
+             "\"rotate\" must be an object {\"angle\", \"axis\"} or an array "
+             "[angle, ax, ay, az] of 4 numbers, got an array of " +
+                 std::to_string(v.items().size()));
       const std::vector<float> a = numbers(v, "rotate", 4);
       angle = a[0];
       axis = glm::vec3(a[1], a[2], a[3]);
-      if (axis == glm::vec3(0.0f)) fail(v.location(), "\"rotate\" axis must not be the zero vector");
+      if (axis == glm::vec3(0.0f))
+        fail(v.location(), "\"rotate\" axis must not be the zero vector");
     } else if (v.isObject()) {
       checkKeys(v, {"angle", "axis"}, "\"rotate\"");
       const Value* a = v.find("angle");
@@ -436,17 +451,23 @@ class SceneReader {
     bool known = false;
     for (const char* s : kShapes) known = known || shape == s;
     if (!known)
-      fail(shapeValue->location(), "unknown shape " + quoted(shape) + "; expected one of: " + joinNames(kShapes));
+      fail(shapeValue->location(),
+           "unknown shape " + quoted(shape) + "; expected one of: " + joinNames(kShapes));
 
     std::vector<const char*> keys = {"shape", "name", "material", "transform"};
     const auto add = [&keys](std::initializer_list<const char*> more) {
       keys.insert(keys.end(), more.begin(), more.end());
     };
-    if (shape == "sphere") add({"center", "radius", "resolution"});
-    else if (shape == "cube" || shape == "plane") add({"center", "size", "resolution"});
-    else if (shape == "cylinder" || shape == "cone") add({"center", "radius", "height", "resolution"});
-    else if (shape == "torus") add({"center", "major", "minor", "resolution"});
-    else if (shape == "mesh") add({"file"});
+    if (shape == "sphere")
+      add({"center", "radius", "resolution"});
+    else if (shape == "cube" || shape == "plane")
+      add({"center", "size", "resolution"});
+    else if (shape == "cylinder" || shape == "cone")
+      add({"center", "radius", "height", "resolution"});
+    else if (shape == "torus")
+      add({"center", "major", "minor", "resolution"});
+    else if (shape == "mesh")
+      add({"file"});
     checkKeys(v, keys, "a " + shape + " object");
 
     Object obj;
@@ -465,8 +486,10 @@ class SceneReader {
     const bool round = shape != "cube" && shape != "plane";
     const int defaultResolution = round ? 32 : 1;
     const Value* resolutionValue = v.find("resolution");
-    const int resolution = resolutionValue ? integer(*resolutionValue, "resolution", round ? 3 : 1, kMaxResolution)
-                                           : defaultResolution;
+    const int resolution = resolutionValue
+                               ? integer(*resolutionValue, "resolution", round ? 3 : 1,
+                                         round ? kMaxRoundResolution : kMaxGridResolution)
+                               : defaultResolution;
     obj.kind = Object::Kind::Mesh;
     obj.worldFromObject = placement * translation(center);
 
@@ -494,8 +517,8 @@ class SceneReader {
       const float minor = get("minor", 0.25f);
       if (!(minor < major)) {
         const Value* at = v.find("minor") ? v.find("minor") : v.find("major");
-        fail(at->location(), "\"minor\" (" + num(minor) + ") must be smaller than \"major\" (" +
-                                 num(major) + ")");
+        fail(at->location(),
+             "\"minor\" (" + num(minor) + ") must be smaller than \"major\" (" + num(major) + ")");
       }
       obj.mesh = makeTorus(major, minor, resolution);
     } else {  // mesh

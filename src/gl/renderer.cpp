@@ -370,6 +370,13 @@ Image Framebuffer::read() const {
   return img;
 }
 
+void Framebuffer::blitToWindow(int x, int y) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 Image renderGl(const Scene& scene, const RenderOptions& options, Shading shading) {
   if (options.width <= 0 || options.height <= 0)
     throw InputError("image size must be positive, got " + std::to_string(options.width) + "x" +

@@ -58,7 +58,7 @@ TEST(JsonValue, TypeNames) {
 TEST(JsonValue, Escapes) {
   EXPECT_EQ(parse(R"("a\"b\\c\/d\be\ff\ng\rh\ti")").asString(), "a\"b\\c/d\be\ff\ng\rh\ti");
   EXPECT_EQ(parse(R"("\u0041\u00e9\u20AC")").asString(), "A\xC3\xA9\xE2\x82\xAC");  // A é €
-  EXPECT_EQ(parse(R"("\uD83D\uDE00")").asString(), "\xF0\x9F\x98\x80");              // 😀
+  EXPECT_EQ(parse(R"("\uD83D\uDE00")").asString(), "\xF0\x9F\x98\x80");             // 😀
   EXPECT_EQ(parse(R"("\u0000")").asString(), std::string(1, '\0'));
   EXPECT_EQ(parse("\"caf\xC3\xA9\"").asString(), "caf\xC3\xA9");  // raw UTF-8 kept
 }
@@ -128,6 +128,13 @@ TEST(JsonValue, FormatLocation) {
   EXPECT_EQ(formatLocation("scene.json", Location{12, 5}), "scene.json:12:5");
 }
 
+TEST(JsonValue, QuoteKeepsMessagesOnOneLine) {
+  EXPECT_EQ(quote("radius"), "\"radius\"");
+  EXPECT_EQ(quote("a\nb\t\"c\"\\\x01"), "\"a\\nb\\t\\\"c\\\"\\\\\\u0001\"");
+  EXPECT_EQ(quote(std::string(100, 'x')), "\"" + std::string(60, 'x') + "...\"");
+  expectError("{\"a\\nb\": 1, \"a\\nb\": 2}", 1, 13, "duplicate key \"a\\nb\"");
+}
+
 TEST(JsonValueErrors, Empty) {
   expectError("", 1, 1, "expected a JSON value, got end of input");
   expectError("  \n  ", 2, 3, "got end of input");
@@ -152,7 +159,8 @@ TEST(JsonValueErrors, Arrays) {
 
 TEST(JsonValueErrors, Objects) {
   expectError("{\"a\" 1}", 1, 6, "expected ':' after key \"a\", got '1'");
-  expectError("{\"a\": 1 \"b\": 2}", 1, 9, "expected ',' or '}' after the value of \"a\", got '\"'");
+  expectError("{\"a\": 1 \"b\": 2}", 1, 9,
+              "expected ',' or '}' after the value of \"a\", got '\"'");
   expectError("{\"a\": 1,}", 1, 9, "expected '\"' to start a key after ',', got '}'");
   expectError("{a: 1}", 1, 2, "expected '\"' to start a key or '}', got 'a'");
   expectError("{\"a\":}", 1, 6, "expected a JSON value after ':', got '}'");

@@ -94,12 +94,13 @@ TEST(MeshFile, ObjLinesAndPointsAreDropped) {
 }
 
 TEST(MeshFile, PlyAsciiCube) {
-  const std::string path = writeFile("cube.ply",
-                                     "ply\nformat ascii 1.0\n"
-                                     "element vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
-                                     "element face 6\nproperty list uchar int vertex_indices\nend_header\n"
-                                     "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                                     "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
+  const std::string path =
+      writeFile("cube.ply",
+                "ply\nformat ascii 1.0\n"
+                "element vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 6\nproperty list uchar int vertex_indices\nend_header\n"
+                "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
   const Mesh m = loadMesh(path);
   EXPECT_EQ(m.triangleCount(), 12u);
   expectWellFormed(m);
@@ -157,7 +158,8 @@ TEST(MeshFile, Off) {
   const Mesh m = loadMesh(tet);
   EXPECT_EQ(m.triangleCount(), 4u);
   expectWellFormed(m);
-  const std::string quad = writeFile("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  const std::string quad =
+      writeFile("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
   EXPECT_EQ(loadMesh(quad).triangleCount(), 2u);
 }
 
@@ -174,12 +176,16 @@ TEST(MeshFile, Errors) {
   EXPECT_EQ(errorOf(unknown).rfind(unknown + ": ", 0), 0u) << errorOf(unknown);
   // Headers declaring more elements than the file can hold are rejected at once (assimp
   // would first allocate them: minutes for invalid/OutOfMemory.off).
-  const std::string hugeOff = writeFile("huge.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  EXPECT_NE(errorOf(hugeOff).find("the header declares 1000000000 faces"), std::string::npos) << errorOf(hugeOff);
-  const std::string hugePly = writeFile("huge.ply",
-                                        "ply\nformat binary_little_endian 1.0\nelement vertex 353535235\n"
-                                        "property float x\nproperty float y\nproperty float z\nend_header\n0000");
-  EXPECT_NE(errorOf(hugePly).find("the header declares 353535235 \"vertex\" elements"), std::string::npos)
+  const std::string hugeOff =
+      writeFile("huge.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NE(errorOf(hugeOff).find("the header declares 1000000000 faces"), std::string::npos)
+      << errorOf(hugeOff);
+  const std::string hugePly =
+      writeFile("huge.ply",
+                "ply\nformat binary_little_endian 1.0\nelement vertex 353535235\n"
+                "property float x\nproperty float y\nproperty float z\nend_header\n0000");
+  EXPECT_NE(errorOf(hugePly).find("the header declares 353535235 \"vertex\" elements"),
+            std::string::npos)
       << errorOf(hugePly);
 }
 
@@ -201,11 +207,12 @@ TEST(MeshFile, AssimpTestModels) {
   // seconds in total; the limit only keeps a future, larger package from slowing the test.
   const std::uintmax_t kMaxBytes = 16u << 20;
   std::vector<fs::path> files;
-  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(root, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (!it->is_regular_file(ec)) continue;
     std::string ext = it->path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off") continue;
     if (fs::file_size(it->path(), ec) > kMaxBytes) continue;
     files.push_back(it->path());

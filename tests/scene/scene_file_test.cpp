@@ -43,14 +43,14 @@ std::string errorOf(const std::string& text, const std::string& baseDir = ".") {
 }
 
 // Parsing fails at line:col with a one-line message containing `part`.
-#define EXPECT_SCENE_ERROR(text, line, col, part)                                            \
-  do {                                                                                      \
-    const std::string msg_ = errorOf(text);                                                 \
-    const std::string prefix_ =                                                             \
-        "s.json:" + std::to_string(line) + ":" + std::to_string(col) + ": ";                \
+#define EXPECT_SCENE_ERROR(text, line, col, part)                                                \
+  do {                                                                                           \
+    const std::string msg_ = errorOf(text);                                                      \
+    const std::string prefix_ =                                                                  \
+        "s.json:" + std::to_string(line) + ":" + std::to_string(col) + ": ";                     \
     EXPECT_EQ(msg_.rfind(prefix_, 0), 0u) << "expected at " << prefix_ << "\nmessage: " << msg_; \
-    EXPECT_NE(msg_.find(part), std::string::npos) << "message: " << msg_;                  \
-    EXPECT_EQ(msg_.find('\n'), std::string::npos) << "message: " << msg_;                  \
+    EXPECT_NE(msg_.find(part), std::string::npos) << "message: " << msg_;                        \
+    EXPECT_EQ(msg_.find('\n'), std::string::npos) << "message: " << msg_;                        \
   } while (0)
 
 void expectVec(glm::vec3 a, glm::vec3 b, float eps = 1e-5f) {
@@ -61,7 +61,8 @@ void expectVec(glm::vec3 a, glm::vec3 b, float eps = 1e-5f) {
 
 void expectMat(const glm::mat4& a, const glm::mat4& b, float eps = 1e-5f) {
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) EXPECT_NEAR(a[c][r], b[c][r], eps) << "column " << c << " row " << r;
+    for (int r = 0; r < 4; ++r)
+      EXPECT_NEAR(a[c][r], b[c][r], eps) << "column " << c << " row " << r;
 }
 
 glm::vec3 apply(const glm::mat4& m, glm::vec3 p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
@@ -192,7 +193,8 @@ TEST(SceneFile, CameraSpherical) {
   expectVec(w.camera.position, glm::vec3(5, 5, 5), 1e-4f);
 
   // Keeps fovy/near/far given beside the spherical keys.
-  const Scene f = parseScene(R"({"camera": {"theta": 0, "phi": 0.3, "dist": 4, "fovy": 25, "far": 9}})");
+  const Scene f =
+      parseScene(R"({"camera": {"theta": 0, "phi": 0.3, "dist": 4, "fovy": 25, "far": 9}})");
   EXPECT_EQ(f.camera.fovy, 25.0f);
   EXPECT_EQ(f.camera.far, 9.0f);
 }
@@ -302,14 +304,16 @@ TEST(SceneFile, MeshFileRelativeToBaseDir) {
   const std::string dir = tmpDir();
   writeFile(dir + "/quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   const Scene s = parseScene(R"({"objects": [{"shape": "mesh", "file": "quad.obj",
-      "transform": {"translate": [0,0,1]}}]})", "s.json", dir);
+      "transform": {"translate": [0,0,1]}}]})",
+                             "s.json", dir);
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_EQ(s.objects[0].kind, Object::Kind::Mesh);
   EXPECT_EQ(s.objects[0].mesh.triangleCount(), 2u);
   expectMat(s.objects[0].worldFromObject, translation(glm::vec3(0, 0, 1)));
   // An absolute path works from any base directory.
-  const Scene a = parseScene("{\"objects\": [{\"shape\": \"mesh\", \"file\": \"" + dir +
-                                 "/quad.obj\"}]}", "s.json", "/nonexistent");
+  const Scene a =
+      parseScene("{\"objects\": [{\"shape\": \"mesh\", \"file\": \"" + dir + "/quad.obj\"}]}",
+                 "s.json", "/nonexistent");
   EXPECT_EQ(a.objects[0].mesh.triangleCount(), 2u);
 }
 
@@ -329,8 +333,8 @@ TEST(SceneFile, LoadSceneReadsMeshesBesideTheFile) {
 TEST(SceneFile, TransformObjectIsTRS) {
   const Object o = only(R"({"shape": "cube", "transform":
       {"translate": [1,2,3], "rotate": {"angle": 90, "axis": [0,0,1]}, "scale": 2}})");
-  const glm::mat4 expected = translation(glm::vec3(1, 2, 3)) *
-                             rotation(90.0f, glm::vec3(0, 0, 1)) * scaling(glm::vec3(2));
+  const glm::mat4 expected =
+      translation(glm::vec3(1, 2, 3)) * rotation(90.0f, glm::vec3(0, 0, 1)) * scaling(glm::vec3(2));
   expectMat(o.worldFromObject, expected);
   // (1,0,0) -> scale (2,0,0) -> rotate (0,2,0) -> translate (1,4,3)
   expectVec(apply(o.worldFromObject, glm::vec3(1, 0, 0)), glm::vec3(1, 4, 3));
@@ -351,7 +355,8 @@ TEST(SceneFile, TransformDetails) {
   // Non-uniform scale, axis normalised, default axis +Z.
   const Object s = only(R"({"shape": "cube", "transform": {"scale": [1,2,3]}})");
   expectVec(apply(s.worldFromObject, glm::vec3(1, 1, 1)), glm::vec3(1, 2, 3));
-  const Object r = only(R"({"shape": "cube", "transform": {"rotate": {"angle": 90, "axis": [2,0,0]}}})");
+  const Object r =
+      only(R"({"shape": "cube", "transform": {"rotate": {"angle": 90, "axis": [2,0,0]}}})");
   expectVec(apply(r.worldFromObject, glm::vec3(0, 1, 0)), glm::vec3(0, 0, 1));
   const Object z = only(R"({"shape": "cube", "transform": {"rotate": {"angle": 180}}})");
   expectVec(apply(z.worldFromObject, glm::vec3(1, 0, 0)), glm::vec3(-1, 0, 0));
@@ -373,7 +378,8 @@ TEST(SceneFile, TransformDetails) {
 TEST(SceneFileErrors, MalformedJson) {
   EXPECT_SCENE_ERROR("{\n  \"model\": \"course\",\n}", 3, 1, "expected '\"' to start a key");
   EXPECT_SCENE_ERROR("", 1, 1, "expected a JSON value");
-  EXPECT_SCENE_ERROR("{\"model\": \"phong\", \"model\": \"opengl\"}", 1, 20, "duplicate key \"model\"");
+  EXPECT_SCENE_ERROR("{\"model\": \"phong\", \"model\": \"opengl\"}", 1, 20,
+                     "duplicate key \"model\"");
 }
 
 TEST(SceneFileErrors, WrongTypes) {
@@ -386,79 +392,118 @@ TEST(SceneFileErrors, WrongTypes) {
   EXPECT_SCENE_ERROR(R"({"objects": {}})", 1, 13, "\"objects\" must be an array, got object");
   EXPECT_SCENE_ERROR(R"({"objects": [1]})", 1, 14, "\"objects[0]\" must be an object, got number");
   EXPECT_SCENE_ERROR(R"({"model": 1})", 1, 11, "\"model\" must be a string, got number");
-  EXPECT_SCENE_ERROR(R"({"raytrace": {"shadows": 1}})", 1, 26, "\"shadows\" must be true or false, got number");
-  EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": "5"}})", 1, 24, "\"depth\" must be an integer, got string");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": 3}]})", 1, 24, "\"shape\" must be a string, got number");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "name": null}]})", 1, 42, "\"name\" must be a string, got null");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": []}]})", 1, 46, "\"material\" must be an object");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": 1}]})", 1, 45, "\"transform\" must be an object or an array");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": [1]}]})", 1, 46, "\"transform[0]\" must be an object");
+  EXPECT_SCENE_ERROR(R"({"raytrace": {"shadows": 1}})", 1, 26,
+                     "\"shadows\" must be true or false, got number");
+  EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": "5"}})", 1, 24,
+                     "\"depth\" must be an integer, got string");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": 3}]})", 1, 24,
+                     "\"shape\" must be a string, got number");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "name": null}]})", 1, 42,
+                     "\"name\" must be a string, got null");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": []}]})", 1, 46,
+                     "\"material\" must be an object");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": 1}]})", 1, 45,
+                     "\"transform\" must be an object or an array");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": [1]}]})", 1, 46,
+                     "\"transform[0]\" must be an object");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"scale": "2"}}]})", 1, 55,
                      "\"scale\" must be a number or an array of 3 numbers, got string");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": 90}}]})", 1, 56, "\"rotate\" must be an object");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": 90}}]})", 1, 56,
+                     "\"rotate\" must be an object");
   EXPECT_SCENE_ERROR(R"({"comment": 5})", 1, 13, "\"comment\" must be a string, got number");
   EXPECT_SCENE_ERROR(R"({"$schema": 5})", 1, 13, "\"$schema\" must be a string, got number");
-  EXPECT_SCENE_ERROR(R"({"background": [0, "1", 0]})", 1, 20, "\"background[1]\" must be a number, got string");
+  EXPECT_SCENE_ERROR(R"({"background": [0, "1", 0]})", 1, 20,
+                     "\"background[1]\" must be a number, got string");
 }
 
 TEST(SceneFileErrors, UnknownKeys) {
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radus": 1}]})", 1, 34,
                      "unknown key \"radus\" in a sphere object; expected one of: shape, name, "
                      "material, transform, center, radius, resolution");
-  EXPECT_SCENE_ERROR("{\n  \"camra\": {}\n}", 2, 3, "unknown key \"camra\" in the scene; expected one of: camera,");
+  EXPECT_SCENE_ERROR("{\n  \"camra\": {}\n}", 2, 3,
+                     "unknown key \"camra\" in the scene; expected one of: camera,");
   EXPECT_SCENE_ERROR(R"({"camera": {"pos": [1,2,3]}})", 1, 13, "unknown key \"pos\" in \"camera\"");
-  EXPECT_SCENE_ERROR(R"({"lights": [{"color": [1,1,1]}]})", 1, 14, "unknown key \"color\" in a light");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"colour": [1,1,1]}}]})", 1, 47,
-                     "unknown key \"colour\" in \"material\"");
-  EXPECT_SCENE_ERROR(R"({"raytrace": {"shadow": true}})", 1, 15, "unknown key \"shadow\" in \"raytrace\"");
+  EXPECT_SCENE_ERROR(R"({"lights": [{"color": [1,1,1]}]})", 1, 14,
+                     "unknown key \"color\" in a light");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"colour": [1,1,1]}}]})", 1,
+                     47, "unknown key \"colour\" in \"material\"");
+  EXPECT_SCENE_ERROR(R"({"raytrace": {"shadow": true}})", 1, 15,
+                     "unknown key \"shadow\" in \"raytrace\"");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"move": [1,2,3]}}]})", 1, 46,
                      "unknown key \"move\" in \"transform\"");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": {"angle": 1, "axs": [1,0,0]}}}]})", 1, 69,
-                     "unknown key \"axs\" in \"rotate\"");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "cube", "transform": {"rotate": {"angle": 1, "axs": [1,0,0]}}}]})",
+      1, 69, "unknown key \"axs\" in \"rotate\"");
+  EXPECT_SCENE_ERROR(R"({"camera": {"posi\ntion": 1}})", 1, 13,
+                     "unknown key \"posi\\ntion\" in \"camera\"");
   // Keys of another shape are unknown here.
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "radius": 1}]})", 1, 32, "unknown key \"radius\" in a cube object");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh", "file": "a.obj", "center": [0,0,0]}]})", 1, 49,
-                     "unknown key \"center\" in a mesh object");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "radius": 1}]})", 1, 32,
+                     "unknown key \"radius\" in a cube object");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh", "file": "a.obj", "center": [0,0,0]}]})", 1,
+                     49, "unknown key \"center\" in a mesh object");
 }
 
 TEST(SceneFileErrors, OutOfRange) {
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"shine": 1.5}}]})", 1, 56,
                      "\"shine\" must be in [0,1], got 1.5");
   for (const char* key : {"ambi", "diff", "spec", "alpha", "reflection", "transparency"}) {
-    const std::string text = std::string(R"({"objects": [{"shape": "sphere", "material": {")") + key + "\": -0.5}}]}";
+    const std::string text =
+        std::string(R"({"objects": [{"shape": "sphere", "material": {")") + key + "\": -0.5}}]}";
     const std::string msg = errorOf(text);
-    EXPECT_NE(msg.find(std::string("\"") + key + "\" must be in [0,1], got -0.5"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(std::string("\"") + key + "\" must be in [0,1], got -0.5"),
+              std::string::npos)
+        << msg;
   }
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"color": [1, 2, 0]}}]})", 1, 60,
-                     "\"color[1]\" must be in [0,1], got 2");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"ior": 0}}]})", 1, 54, "\"ior\" must be > 0, got 0");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": 0}]})", 1, 44, "\"radius\" must be > 0, got 0");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "size": -1}]})", 1, 40, "\"size\" must be > 0, got -1");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cylinder", "height": 0}]})", 1, 46, "\"height\" must be > 0");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"color": [1, 2, 0]}}]})", 1,
+                     60, "\"color[1]\" must be in [0,1], got 2");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"ior": 0}}]})", 1, 54,
+                     "\"ior\" must be > 0, got 0");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": 0}]})", 1, 44,
+                     "\"radius\" must be > 0, got 0");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "size": -1}]})", 1, 40,
+                     "\"size\" must be > 0, got -1");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cylinder", "height": 0}]})", 1, 46,
+                     "\"height\" must be > 0");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "major": 1, "minor": 1}]})", 1, 54,
                      "\"minor\" (1) must be smaller than \"major\" (1)");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "major": 0.2}]})", 1, 42, "\"minor\" (0.25) must be smaller");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "major": 0.2}]})", 1, 42,
+                     "\"minor\" (0.25) must be smaller");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "resolution": 2}]})", 1, 48,
                      "\"resolution\" must be in [3,4096], got 2");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cone", "resolution": 3.5}]})", 1, 46, "\"resolution\" must be an integer, got 3.5");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "plane", "resolution": 0}]})", 1, 47, "\"resolution\" must be in [1,4096], got 0");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "resolution": 5000}]})", 1, 46, "\"resolution\" must be in [1,4096]");
-  EXPECT_SCENE_ERROR(R"({"camera": {"fovy": 180}})", 1, 21, "\"fovy\" must be in (0,180) degrees, got 180");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "resolution": 4097}]})", 1, 47,
+                     "\"resolution\" must be in [3,4096], got 4097");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cone", "resolution": 3.5}]})", 1, 46,
+                     "\"resolution\" must be an integer, got 3.5");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "plane", "resolution": 0}]})", 1, 47,
+                     "\"resolution\" must be in [1,1024], got 0");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "resolution": 5000}]})", 1, 46,
+                     "\"resolution\" must be in [1,1024]");
+  EXPECT_SCENE_ERROR(R"({"camera": {"fovy": 180}})", 1, 21,
+                     "\"fovy\" must be in (0,180) degrees, got 180");
   EXPECT_SCENE_ERROR(R"({"camera": {"fovy": 0}})", 1, 21, "\"fovy\" must be in (0,180)");
   EXPECT_SCENE_ERROR(R"({"camera": {"near": 0}})", 1, 21, "\"near\" must be > 0, got 0");
-  EXPECT_SCENE_ERROR(R"({"camera": {"near": 2, "far": 1}})", 1, 31, "\"far\" (1) must be greater than \"near\" (2)");
-  EXPECT_SCENE_ERROR(R"({"camera": {"near": 200}})", 1, 21, "\"far\" (100) must be greater than \"near\" (200)");
+  EXPECT_SCENE_ERROR(R"({"camera": {"near": 2, "far": 1}})", 1, 31,
+                     "\"far\" (1) must be greater than \"near\" (2)");
+  EXPECT_SCENE_ERROR(R"({"camera": {"near": 200}})", 1, 21,
+                     "\"far\" (100) must be greater than \"near\" (200)");
   EXPECT_SCENE_ERROR(R"({"camera": {"dist": 0}})", 1, 21, "\"dist\" must be > 0, got 0");
-  EXPECT_SCENE_ERROR(R"({"lights": [{"intensity": -1}]})", 1, 27, "\"intensity\" must be >= 0, got -1");
-  EXPECT_SCENE_ERROR(R"({"lights": [{"diffuse": [1, -1, 1]}]})", 1, 29, "\"diffuse[1]\" must be >= 0, got -1");
-  EXPECT_SCENE_ERROR(R"({"background": [0, 0, 1.5]})", 1, 23, "\"background[2]\" must be in [0,1], got 1.5");
+  EXPECT_SCENE_ERROR(R"({"lights": [{"intensity": -1}]})", 1, 27,
+                     "\"intensity\" must be >= 0, got -1");
+  EXPECT_SCENE_ERROR(R"({"lights": [{"diffuse": [1, -1, 1]}]})", 1, 29,
+                     "\"diffuse[1]\" must be >= 0, got -1");
+  EXPECT_SCENE_ERROR(R"({"background": [0, 0, 1.5]})", 1, 23,
+                     "\"background[2]\" must be in [0,1], got 1.5");
   EXPECT_SCENE_ERROR(R"({"ambient": [-1, 0, 0]})", 1, 14, "\"ambient[0]\" must be >= 0, got -1");
-  EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": -1}})", 1, 24, "\"depth\" must be in [0,1000], got -1");
-  EXPECT_SCENE_ERROR(R"({"raytrace": {"samples": 0}})", 1, 26, "\"samples\" must be in [1,65536], got 0");
-  EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": 2.5}})", 1, 24, "\"depth\" must be an integer, got 2.5");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"scale": [1, 0, 1]}}]})", 1, 55,
+  EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": -1}})", 1, 24,
+                     "\"depth\" must be in [0,1000], got -1");
+  EXPECT_SCENE_ERROR(R"({"raytrace": {"samples": 0}})", 1, 26,
+                     "\"samples\" must be in [1,65536], got 0");
+  EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": 2.5}})", 1, 24,
+                     "\"depth\" must be an integer, got 2.5");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"scale": [1, 0, 1]}}]})", 1,
+                     55, "\"scale\" must not be zero");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"scale": 0}}]})", 1, 55,
                      "\"scale\" must not be zero");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"scale": 0}}]})", 1, 55, "\"scale\" must not be zero");
 }
 
 TEST(SceneFileErrors, ArrayLengths) {
@@ -466,29 +511,37 @@ TEST(SceneFileErrors, ArrayLengths) {
                      "\"center\" must be an array of 3 numbers, got an array of 2");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "center": 0}]})", 1, 44,
                      "\"center\" must be an array of 3 numbers, got number");
-  EXPECT_SCENE_ERROR(R"({"camera": {"position": [1,2,3,4]}})", 1, 25, "\"position\" must be an array of 3 numbers");
-  EXPECT_SCENE_ERROR(R"({"lights": [{"position": []}]})", 1, 26, "\"position\" must be an array of 3 numbers, got an array of 0");
+  EXPECT_SCENE_ERROR(R"({"camera": {"position": [1,2,3,4]}})", 1, 25,
+                     "\"position\" must be an array of 3 numbers");
+  EXPECT_SCENE_ERROR(R"({"lights": [{"position": []}]})", 1, 26,
+                     "\"position\" must be an array of 3 numbers, got an array of 0");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"color": [1,0]}}]})", 1, 56,
                      "\"color\" must be an array of 3 numbers");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0]}}]})", 1, 56,
-                     "\"matrix\" must be an array of 16 numbers, got an array of 12");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": [90, 0, 1]}}]})", 1, 56,
-                     "[angle, ax, ay, az] of 4 numbers, got an array of 3");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "cube", "transform": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0]}}]})",
+      1, 56, "\"matrix\" must be an array of 16 numbers, got an array of 12");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": [90, 0, 1]}}]})", 1,
+                     56, "[angle, ax, ay, az] of 4 numbers, got an array of 3");
 }
 
 TEST(SceneFileErrors, NonFiniteNumbers) {
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": 1e999}]})", 1, 44, "number 1e999 is out of range");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": 1e999}]})", 1, 44,
+                     "number 1e999 is out of range");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": 1e39}]})", 1, 44,
                      "\"radius\" must be a finite number");
-  EXPECT_SCENE_ERROR(R"({"camera": {"target": [0, -1e300, 0]}})", 1, 27, "\"target[1]\" must be a finite number");
+  EXPECT_SCENE_ERROR(R"({"camera": {"target": [0, -1e300, 0]}})", 1, 27,
+                     "\"target[1]\" must be a finite number");
 }
 
 TEST(SceneFileErrors, Names) {
-  EXPECT_SCENE_ERROR(R"({"model": "gouraud"})", 1, 11,
-                     "unknown model \"gouraud\"; expected one of: course, opengl, phong, blinn-phong");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "box"}]})", 1, 24,
-                     "unknown shape \"box\"; expected one of: sphere, cube, cylinder, cone, torus, plane, mesh");
-  EXPECT_SCENE_ERROR("{\"objects\": [\n  {\"radius\": 1}\n]}", 2, 3, "object has no \"shape\"; expected one of: sphere,");
+  EXPECT_SCENE_ERROR(
+      R"({"model": "gouraud"})", 1, 11,
+      "unknown model \"gouraud\"; expected one of: course, opengl, phong, blinn-phong");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "box"}]})", 1, 24,
+      "unknown shape \"box\"; expected one of: sphere, cube, cylinder, cone, torus, plane, mesh");
+  EXPECT_SCENE_ERROR("{\"objects\": [\n  {\"radius\": 1}\n]}", 2, 3,
+                     "object has no \"shape\"; expected one of: sphere,");
 }
 
 TEST(SceneFileErrors, Camera) {
@@ -504,28 +557,36 @@ TEST(SceneFileErrors, Camera) {
 }
 
 TEST(SceneFileErrors, Transforms) {
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"scale": 2, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}}]})",
-                     1, 58, "\"matrix\" cannot be combined with");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,1,1]}}]})",
-                     1, 56, "\"matrix\" must be affine: its last row must be 0, 0, 0, 1");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"matrix": [1,0,0,0, 0,0,0,0, 0,0,1,0, 0,0,0,1]}}]})",
-                     1, 56, "\"matrix\" must be invertible");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": [{"scale": 2, "translate": [1,0,0]}]}]})", 1, 46,
-                     "each step of a \"transform\" array must have exactly one of");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "cube", "transform": {"scale": 2, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}}]})",
+      1, 58, "\"matrix\" cannot be combined with");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "cube", "transform": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,1,1]}}]})",
+      1, 56, "\"matrix\" must be affine: its last row must be 0, 0, 0, 1");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "cube", "transform": {"matrix": [1,0,0,0, 0,0,0,0, 0,0,1,0, 0,0,0,1]}}]})",
+      1, 56, "\"matrix\" must be invertible");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "cube", "transform": [{"scale": 2, "translate": [1,0,0]}]}]})", 1,
+      46, "each step of a \"transform\" array must have exactly one of");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": [{}]}]})", 1, 46, "got 0");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": {"axis": [1,0,0]}}}]})", 1, 56,
-                     "\"rotate\" needs an \"angle\"");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": {"angle": 9, "axis": [0,0,0]}}}]})", 1, 77,
-                     "\"axis\" must not be the zero vector");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": [9, 0, 0, 0]}}]})", 1, 56,
-                     "\"rotate\" axis must not be the zero vector");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "cube", "transform": {"rotate": {"axis": [1,0,0]}}}]})", 1, 56,
+      "\"rotate\" needs an \"angle\"");
+  EXPECT_SCENE_ERROR(
+      R"({"objects": [{"shape": "cube", "transform": {"rotate": {"angle": 9, "axis": [0,0,0]}}}]})",
+      1, 77, "\"axis\" must not be the zero vector");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "transform": {"rotate": [9, 0, 0, 0]}}]})",
+                     1, 56, "\"rotate\" axis must not be the zero vector");
 }
 
 TEST(SceneFileErrors, MeshFiles) {
   const std::string dir = tmpDir();
   const auto at = [&](const std::string& text) { return errorOf(text, dir); };
   std::string msg = at("{\"objects\": [\n  {\"shape\": \"mesh\", \"file\": \"nope.obj\"}\n]}");
-  EXPECT_EQ(msg, "s.json:2:29: cannot load mesh \"nope.obj\": cannot read file: No such file or directory");
+  EXPECT_EQ(
+      msg,
+      "s.json:2:29: cannot load mesh \"nope.obj\": cannot read file: No such file or directory");
   writeFile(dir + "/broken.obj", "this is not\nan obj file\n");
   msg = at(R"({"objects": [{"shape": "mesh", "file": "broken.obj"}]})");
   EXPECT_EQ(msg.rfind("s.json:1:40: cannot load mesh \"broken.obj\": ", 0), 0u) << msg;
@@ -534,9 +595,12 @@ TEST(SceneFileErrors, MeshFiles) {
   msg = at(R"({"objects": [{"shape": "mesh", "file": "lines.obj"}]})");
   EXPECT_EQ(msg.rfind("s.json:1:40: cannot load mesh \"lines.obj\": ", 0), 0u) << msg;
   EXPECT_NE(msg.find("no triangles"), std::string::npos) << msg;
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh"}]})", 1, 14, "a mesh object needs a \"file\"");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh", "file": ""}]})", 1, 40, "\"file\" must not be empty");
-  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh", "file": 3}]})", 1, 40, "\"file\" must be a string");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh"}]})", 1, 14,
+                     "a mesh object needs a \"file\"");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh", "file": ""}]})", 1, 40,
+                     "\"file\" must not be empty");
+  EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "mesh", "file": 3}]})", 1, 40,
+                     "\"file\" must be a string");
 }
 
 TEST(SceneFileErrors, LoadScene) {

@@ -36,6 +36,15 @@ struct Overlay {
   bool onTop = false;                 ///< ignore the depth buffer (default: hidden by surfaces)
 };
 
+/// Adds the segment a-b.
+void addLine(Overlay& o, glm::vec3 a, glm::vec3 b, glm::vec3 color);
+/// Adds an arrow from `origin` along `vector` (shaft and a four-line head, 15 % long).
+void addArrow(Overlay& o, glm::vec3 origin, glm::vec3 vector, glm::vec3 color);
+/// Adds a point.
+void addPoint(Overlay& o, glm::vec3 p, glm::vec3 color);
+/// Adds the axes at `origin`: x red, y green, z blue, each `length` long.
+void addAxes(Overlay& o, glm::vec3 origin, float length);
+
 /// Options of one frame.
 struct DrawOptions {
   int width = 800, height = 600;   ///< viewport size in pixels (default 800x600)
@@ -81,6 +90,8 @@ class Framebuffer {
   void bind();
   /// Reads the colour back, row 0 at the top, as linear floats.
   Image read() const;
+  /// Copies the colour into the window's framebuffer with its lower-left corner at (x, y).
+  void blitToWindow(int x, int y) const;
 
  private:
   unsigned fbo_ = 0, color_ = 0, depth_ = 0;

@@ -1,0 +1,19 @@
+#pragma once
+// libg3x's mouse and keys (shared/SPEC.md §6, shared/LIBG3X.md §3).
+
+#include "view_state.h"
+
+namespace illum::viewer {
+
+/// Left-drag: orbit the camera (or the light) by 0.005 rad per pixel; middle-drag: pan.
+void mouseDrag(ViewState& s, double x, double y);
+/// Wheel: dist ×1.05 per step up, ÷1.05 per step down (libg3x 6e), camera or light.
+void mouseWheel(ViewState& s, double steps);
+/// A left click without drag: probe the surface point under (x, y).
+void probeAt(ViewState& s, double x, double y);
+/// Moves the selected light by `delta` along the world axes (x/X, y/Y, z/Z: ∓/± 0.125).
+void moveLight(ViewState& s, glm::vec3 delta);
+/// The snapshot file name libg3x uses, `<name>-YYMMDD-HHMM.NN.<ext>`, with the first free NN.
+std::string snapshotName(const std::string& name, const std::string& ext);
+
+}  // namespace illum::viewer

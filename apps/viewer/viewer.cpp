@@ -1,0 +1,317 @@
+// The viewer's main loop: the scene drawn by the OpenGL renderer into an offscreen
+// framebuffer (the 3D view, W x H), shown in a GLFW window beside Dear ImGui panels.
+
+#include "viewer.h"
+
+#include <epoxy/gl.h>
+// GLFW after epoxy.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+
+#include "illum/error.h"
+#include "illum/gl/renderer.h"
+#include "illum/gl/window.h"
+#include "illum/scene_file.h"
+#include "input.h"
+#include "panels.h"
+
+namespace illum::viewer {
+namespace {
+
+constexpr int kPanelWidth = 380;
+constexpr float kLightStep = 0.125f;  // libg3x's x/X y/Y z/Z step
+
+long long mtimeOf(const std::string& path) {
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0) return 0;
+  return static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;
+}
+
+ViewState* stateOf(GLFWwindow* w) { return static_cast<ViewState*>(glfwGetWindowUserPointer(w)); }
+
+void saveSnapshot(ViewState& s, const gl::Framebuffer& fb, const std::string& ext) {
+  const std::string name = snapshotName(s.sceneName, ext);
+  try {
+    const Image8 img = to8bit(fb.read());
+    if (ext == "png") writePng(img, name);
+    else writeJpeg(img, name);
+    s.status = "snapshot " + name;
+    std::fprintf(stderr, "illum view: wrote %s\n", name.c_str());
+  } catch (const InputError& e) {
+    s.status = e.what();
+    std::fprintf(stderr, "illum view: %s\n", e.what());
+  }
+}
+
+struct Pending {  // actions requested by keys, done in the frame loop with the GL state at hand
+  bool png = false, jpg = false, fullscreen = false;
+} gPending;
+
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+  ViewState& s = *stateOf(w);
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  const bool ctrl = mods & GLFW_MOD_CONTROL;
+  if (key == GLFW_KEY_ESCAPE || (ctrl && key == GLFW_KEY_Q)) glfwSetWindowShouldClose(w, GLFW_TRUE);
+  else if (ctrl && key == GLFW_KEY_F) gPending.fullscreen = true;
+  else if (ctrl && key == GLFW_KEY_R) s.showAxes = !s.showAxes;
+  else if (ctrl && key == GLFW_KEY_W) {
+    // libg3x: bkg = 1 − bkg (black <-> white).
+    const float lum = (s.scene.background.r + s.scene.background.g + s.scene.background.b) / 3.0f;
+    s.scene.background = glm::vec3(lum < 0.5f ? 1.0f : 0.0f);
+  } else if (ctrl && key == GLFW_KEY_P) gPending.png = true;
+  else if (ctrl && key == GLFW_KEY_J) gPending.jpg = true;
+  else if (key == GLFW_KEY_TAB && action == GLFW_PRESS) s.draw.wireframe = !s.draw.wireframe;
+  else if (key == GLFW_KEY_SPACE && action == GLFW_PRESS) s.animate = !s.animate;
+}
+
+void onChar(GLFWwindow* w, unsigned int c) {
+  ViewState& s = *stateOf(w);
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  switch (c) {
+    case '?': s.showHelp = !s.showHelp; break;
+    case 'x': moveLight(s, glm::vec3(-kLightStep, 0, 0)); break;
+    case 'X': moveLight(s, glm::vec3(kLightStep, 0, 0)); break;
+    case 'y': moveLight(s, glm::vec3(0, -kLightStep, 0)); break;
+    case 'Y': moveLight(s, glm::vec3(0, kLightStep, 0)); break;
+    case 'z': moveLight(s, glm::vec3(0, 0, -kLightStep)); break;
+    case 'Z': moveLight(s, glm::vec3(0, 0, kLightStep)); break;
+    case 'l': s.mouseMovesLight = !s.mouseMovesLight; break;
+    default: break;
+  }
+}
+
+void onMouseButton(GLFWwindow* w, int button, int action, int) {
+  ViewState& s = *stateOf(w);
+  double x, y;
+  glfwGetCursorPos(w, &x, &y);
+  if (action == GLFW_PRESS && (ImGui::GetIO().WantCaptureMouse || x >= s.viewWidth || y >= s.viewHeight)) return;
+  const bool down = action == GLFW_PRESS;
+  if (button == GLFW_MOUSE_BUTTON_LEFT) {
+    if (!down && s.leftDown && !s.dragged) probeAt(s, x, y);
+    s.leftDown = down;
+  } else if (button == GLFW_MOUSE_BUTTON_MIDDLE) {
+    s.middleDown = down;
+  } else if (button == GLFW_MOUSE_BUTTON_RIGHT && down) {
+    s.mouseMovesLight = !s.mouseMovesLight;  // libg3x's right-click menu: mouse -> cam | light
+    s.status = s.mouseMovesLight ? "mouse moves the light" : "mouse moves the camera";
+  }
+  if (down) {
+    s.pressX = s.lastX = x;
+    s.pressY = s.lastY = y;
+    s.dragged = false;
+  }
+}
+
+void onCursor(GLFWwindow* w, double x, double y) {
+  ViewState& s = *stateOf(w);
+  if (s.leftDown || s.middleDown) mouseDrag(s, x, y);
+}
+
+void onScroll(GLFWwindow* w, double, double dy) {
+  ViewState& s = *stateOf(w);
+  double x, y;
+  glfwGetCursorPos(w, &x, &y);
+  if (ImGui::GetIO().WantCaptureMouse || x >= s.viewWidth) return;
+  mouseWheel(s, dy);
+}
+
+// Reloads the scene when its file changed on disk (checked twice a second). The user's
+// camera stays unless the file's camera itself changed.
+void reloadIfChanged(ViewState& s, Camera& fileCamera) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - s.lastCheck < std::chrono::milliseconds(500)) return;
+  s.lastCheck = now;
+  const long long m = mtimeOf(s.scenePath);
+  if (m == 0 || m == s.sceneMtime) return;
+  s.sceneMtime = m;
+  try {
+    Scene fresh = loadScene(s.scenePath);
+    const bool cameraChanged = fresh.camera.position != fileCamera.position ||
+                               fresh.camera.target != fileCamera.target ||
+                               fresh.camera.fovy != fileCamera.fovy;
+    fileCamera = fresh.camera;
+    if (!cameraChanged) fresh.camera = s.scene.camera;
+    s.scene = std::move(fresh);
+    if (cameraChanged) s.readCamera();
+    s.geometryChanged = true;
+    s.loadError.clear();
+    s.status = "reloaded " + s.scenePath;
+  } catch (const InputError& e) {
+    s.loadError = e.what();  // keep showing the last good scene
+  }
+}
+
+void buildOverlay(const ViewState& s, gl::Overlay& ov) {
+  ov.lines.clear();
+  ov.points.clear();
+  if (s.showAxes) gl::addAxes(ov, glm::vec3(0.0f), 1.0f);
+  if (s.mouseMovesLight || s.showAxes)
+    for (const PointLight& L : s.scene.lights) gl::addPoint(ov, L.position, glm::vec3(1.0f, 1.0f, 0.3f));
+  if (s.probe.active && !s.scene.lights.empty()) {
+    const PickedPoint& p = s.probe.point;
+    const PointLight& L = s.scene.lights[static_cast<std::size_t>(s.selectedLight)];
+    const glm::vec3 w = glm::normalize(L.position - p.position);
+    const glm::vec3 wr = 2.0f * glm::dot(p.normal, w) * p.normal - w;
+    const glm::vec3 toEye = glm::normalize(s.scene.camera.position - p.position);
+    gl::addArrow(ov, p.position, p.normal, glm::vec3(0.2f, 1.0f, 0.2f));  // N
+    gl::addArrow(ov, p.position, w, glm::vec3(1.0f, 1.0f, 0.2f));         // w
+    gl::addArrow(ov, p.position, wr, glm::vec3(1.0f, 0.3f, 1.0f));        // w_r
+    gl::addArrow(ov, p.position, toEye, glm::vec3(0.2f, 1.0f, 1.0f));     // −u
+    gl::addLine(ov, p.position, L.position, glm::vec3(0.6f, 0.6f, 0.2f));
+  }
+}
+
+// The state at exit, for scripts and tests: {"camera": {...}, "lights": [...], ...}.
+void printState(const ViewState& s) {
+  const Camera& c = s.scene.camera;
+  std::printf("{\"camera\": {\"theta\": %.6f, \"phi\": %.6f, \"dist\": %.6f, "
+              "\"position\": [%.6f, %.6f, %.6f], \"target\": [%.6f, %.6f, %.6f]},\n",
+              s.theta, s.phi, s.dist, c.position.x, c.position.y, c.position.z, c.target.x,
+              c.target.y, c.target.z);
+  std::printf(" \"lights\": [");
+  for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
+    const glm::vec3 p = s.scene.lights[i].position;
+    std::printf("%s[%.6f, %.6f, %.6f]", i ? ", " : "", p.x, p.y, p.z);
+  }
+  std::printf("],\n \"wireframe\": %s, \"axes\": %s, \"help\": %s, \"animate\": %s, "
+              "\"mouse_moves_light\": %s, \"probe\": %s,\n \"background\": [%.3f, %.3f, %.3f]}\n",
+              s.draw.wireframe ? "true" : "false", s.showAxes ? "true" : "false",
+              s.showHelp ? "true" : "false", s.animate ? "true" : "false",
+              s.mouseMovesLight ? "true" : "false", s.probe.active ? "true" : "false",
+              s.scene.background.r, s.scene.background.g, s.scene.background.b);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run(const ViewerOptions& o) {
+  ViewState s;
+  s.scenePath = o.scenePath;
+  {
+    std::string base = o.scenePath.substr(o.scenePath.find_last_of('/') + 1);
+    const auto dot = base.find_last_of('.');
+    s.sceneName = dot == std::string::npos ? base : base.substr(0, dot);
+  }
+  Camera fileCamera;
+  try {
+    s.scene = loadScene(o.scenePath);
+    s.sceneMtime = mtimeOf(o.scenePath);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "illum: %s\n", e.what());
+    return 1;
+  }
+  fileCamera = s.scene.camera;
+  s.readCamera();
+  s.viewWidth = o.width;
+  s.viewHeight = o.height;
+  s.showPanels = o.panels;
+  s.draw.width = o.width;
+  s.draw.height = o.height;
+  s.lastCheck = std::chrono::steady_clock::now();
+
+  try {
+    const int winW = o.width + (o.panels ? kPanelWidth : 0), winH = o.height;
+    gl::Window window("illum view - " + s.sceneName, winW, winH);
+    if (o.frames > 0) glfwSwapInterval(0);
+    gl::Renderer renderer;
+    gl::Framebuffer fb(o.width, o.height);
+    gl::Overlay overlay;
+    overlay.lines.reserve(64);
+    overlay.points.reserve(16);
+
+    glfwSetWindowUserPointer(window.handle(), &s);
+    glfwSetKeyCallback(window.handle(), onKey);
+    glfwSetCharCallback(window.handle(), onChar);
+    glfwSetMouseButtonCallback(window.handle(), onMouseButton);
+    glfwSetCursorPosCallback(window.handle(), onCursor);
+    glfwSetScrollCallback(window.handle(), onScroll);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);  // chains to the callbacks above
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    auto last = std::chrono::steady_clock::now();
+    int frame = 0;
+    int rc = 0;
+    while (!window.shouldClose()) {
+      glfwPollEvents();
+      const auto now = std::chrono::steady_clock::now();
+      const float dt = std::chrono::duration<float>(now - last).count();
+      last = now;
+      reloadIfChanged(s, fileCamera);
+      if (s.animate && !s.scene.lights.empty()) {
+        glm::vec3& p = s.scene.lights[static_cast<std::size_t>(s.selectedLight)].position;
+        const float a = s.lightSpin * dt, c = std::cos(a), sn = std::sin(a);
+        p = glm::vec3(c * p.x - sn * p.y, sn * p.x + c * p.y, p.z);
+      }
+      if (s.geometryChanged) {
+        renderer.setScene(s.scene);
+        s.picker.reset();
+        s.probe.active = false;
+        s.geometryChanged = false;
+      }
+      if (gPending.fullscreen) {
+        window.toggleFullscreen();
+        gPending.fullscreen = false;
+      }
+      fb.bind();
+      renderer.draw(s.scene, s.draw);
+      buildOverlay(s, overlay);
+      renderer.drawOverlay(s.scene, overlay, s.draw);
+      if (gPending.png) saveSnapshot(s, fb, "png");
+      if (gPending.jpg) saveSnapshot(s, fb, "jpg");
+      gPending.png = gPending.jpg = false;
+      ++frame;
+      if (o.frames > 0 && frame >= o.frames) {
+        if (!o.screenshot.empty()) {
+          try {
+            writePng(to8bit(fb.read()), o.screenshot);
+          } catch (const InputError& e) {
+            std::fprintf(stderr, "illum: %s\n", e.what());
+            rc = 1;
+          }
+        }
+        break;
+      }
+
+      int fbW = 0, fbH = 0;
+      glfwGetFramebufferSize(window.handle(), &fbW, &fbH);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, fbW, fbH);
+      glClearColor(0.12f, 0.12f, 0.14f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      fb.blitToWindow(0, fbH - o.height);
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      if (s.showPanels) drawPanels(s, fbW, fbH);
+      if (s.showHelp) drawHelp(s);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      window.swapBuffers();
+    }
+    if (o.printState) printState(s);
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    return rc;
+  } catch (const gl::GlError& e) {
+    std::fprintf(stderr, "illum view: %s\n", e.what());
+    return 1;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "illum: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace illum::viewer

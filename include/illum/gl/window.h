@@ -1,0 +1,36 @@
+#pragma once
+// A GLFW window with an OpenGL 3.3 core context (the viewer's context; see context.h for
+// the headless one).
+
+#include <memory>
+#include <string>
+
+#include "illum/gl/context.h"
+
+struct GLFWwindow;
+
+namespace illum::gl {
+
+/// A window and its current OpenGL 3.3 core context.
+class Window : public Context {
+ public:
+  /// Opens a width x height window (client area). Throws GlError in one line when there is
+  /// no display or no suitable OpenGL, suggesting `illum render` for headless pictures.
+  Window(const std::string& title, int width, int height);
+  ~Window() override;
+  void makeCurrent() override;
+  std::string description() const override;
+  /// The GLFW handle, for input callbacks and the UI toolkit.
+  GLFWwindow* handle() const { return window_; }
+  /// True once the user asked to close the window.
+  bool shouldClose() const;
+  void swapBuffers();
+  /// Switches between windowed and full-screen on the primary monitor.
+  void toggleFullscreen();
+
+ private:
+  GLFWwindow* window_ = nullptr;
+  int windowedX_ = 0, windowedY_ = 0, windowedW_ = 0, windowedH_ = 0;
+};
+
+}  // namespace illum::gl

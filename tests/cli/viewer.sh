@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# The viewer under Xvfb: --screenshot equals the headless GL render of the same view, and
+# scripted mouse and keys (xdotool) move the camera and the light as libg3x's conventions say.
+# Usage: viewer.sh ILLUM SOURCE_DIR SCRATCH_DIR
+set -u
+illum=$1 src=$2 tmp=$3
+rm -rf "$tmp" && mkdir -p "$tmp" && cd "$tmp"
+for tool in Xvfb xdotool python3; do
+  command -v $tool >/dev/null || { echo "SKIP: $tool not installed"; exit 0; }
+done
+fail=0
+scene="$src/scenes/primitives.json"
+
+# No display: one line suggesting `illum render`.
+env -u DISPLAY -u WAYLAND_DISPLAY "$illum" view "$scene" 2>err.txt; rc=$?
+[ $rc = 1 ] && [ "$(wc -l <err.txt)" = 1 ] && grep -q "illum render" err.txt \
+  || { echo "FAIL: no-display message (rc $rc)"; cat err.txt; fail=1; }
+
+# A private X server for this test.
+for n in $(seq 90 130); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] || { disp=$n; break; }; done
+Xvfb :$disp -screen 0 1400x800x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null' EXIT
+for i in $(seq 50); do [ -e /tmp/.X11-unix/X$disp ] && break; sleep 0.1; done
+export DISPLAY=:$disp
+
+# 1. --frames N --screenshot: the 3D view alone, equal to the headless render.
+"$illum" view "$scene" --width 320 --height 240 --frames 5 --screenshot view.png || { echo "FAIL: view --screenshot"; fail=1; }
+"$illum" render "$scene" --renderer gl --width 320 --height 240 -o gl.png -q
+"$illum" render "$scene" --width 320 --height 240 -o cpu.png -q
+python3 - view.png gl.png cpu.png <<'PY' || fail=1
+import struct, sys, zlib
+def png(path):
+    d = open(path, 'rb').read(); pos = 8; w = h = 0; idat = b''
+    while pos < len(d):
+        n, = struct.unpack('>I', d[pos:pos+4]); t = d[pos+4:pos+8]; c = d[pos+8:pos+8+n]
+        if t == b'IHDR': w, h = struct.unpack('>II', c[:8])
+        if t == b'IDAT': idat += c
+        pos += 12 + n
+    raw = zlib.decompress(idat); rows = []; prev = bytearray(w*3); i = 0
+    for y in range(h):
+        f = raw[i]; line = bytearray(raw[i+1:i+1+w*3]); i += 1 + w*3
+        for x in range(w*3):
+            a = line[x-3] if x >= 3 else 0; b = prev[x]; c = prev[x-3] if x >= 3 else 0
+            if f == 1: line[x] = (line[x] + a) & 255
+            elif f == 2: line[x] = (line[x] + b) & 255
+            elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c; pa, pb, pc = abs(p-a), abs(p-b), abs(p-c)
+                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line); prev = line
+    return w, h, rows
+v, g, c = png(sys.argv[1]), png(sys.argv[2]), png(sys.argv[3])
+if (v[0], v[1]) != (320, 240): print("FAIL: screenshot size", v[:2]); sys.exit(1)
+if v[2] != g[2]: print("FAIL: screenshot differs from the headless GL render"); sys.exit(1)
+ok = sum(1 for y in range(240) for x in range(960) if abs(v[2][y][x] - c[2][y][x]) <= 3) / (240*960)
+if ok < 0.99: print("FAIL: screenshot vs CPU render", ok); sys.exit(1)
+print("ok: screenshot equals the headless render; %.4f of channels within 3/255 of the CPU image" % ok)
+PY
+
+# 2. Scripted input.
+"$illum" view "$scene" --width 400 --height 300 --print-state >state.json 2>view.log &
+viewer=$!
+wid=""
+for i in $(seq 100); do wid=$(xdotool search --name "illum view" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
+[ -n "$wid" ] || { echo "FAIL: viewer window did not appear"; cat view.log; exit 1; }
+sleep 0.5
+xdotool mousemove --window $wid 200 150; sleep 0.2
+xdotool mousedown 1; sleep 0.1
+for k in 1 2 3 4 5; do xdotool mousemove --window $wid $((200 + 20*k)) $((150 + 10*k)); sleep 0.05; done
+xdotool mouseup 1; sleep 0.2                      # drag (+100, +50): θ −0.5, φ +0.25
+xdotool click 4; sleep 0.1                        # wheel up: dist × 1.05
+xdotool key x; xdotool key x; xdotool key shift+y; xdotool key shift+z; sleep 0.1  # light −0.25 x, +0.125 y, +0.125 z
+xdotool key Tab; xdotool key ctrl+r; xdotool key ctrl+w; xdotool key question; sleep 0.1
+xdotool key ctrl+p; sleep 0.5                     # PNG snapshot named like libg3x's
+xdotool key ctrl+q
+for i in $(seq 50); do kill -0 $viewer 2>/dev/null || break; sleep 0.1; done
+kill -0 $viewer 2>/dev/null && { echo "FAIL: ctrl+q did not quit"; kill $viewer; fail=1; }
+wait $viewer; rc=$?
+[ $rc = 0 ] || { echo "FAIL: viewer exit code $rc"; cat view.log; fail=1; }
+python3 - state.json "$scene" <<'PY' || fail=1
+import json, math, sys
+s = json.load(open(sys.argv[1])); scene = json.load(open(sys.argv[2]))
+p = scene["camera"]["position"]; t = scene["camera"].get("target", [0, 0, 0])
+d = [p[i] - t[i] for i in range(3)]; dist = math.sqrt(sum(x*x for x in d))
+theta0 = math.atan2(d[1], d[0]); phi0 = math.asin(d[2] / dist)
+c = s["camera"]; bad = []
+def near(a, b, eps=1e-3): return abs(a - b) <= eps
+if not near(c["theta"], theta0 - 0.005 * 100): bad.append("theta %f, expected %f" % (c["theta"], theta0 - 0.5))
+if not near(c["phi"], phi0 + 0.005 * 50): bad.append("phi %f, expected %f" % (c["phi"], phi0 + 0.25))
+if not near(c["dist"], dist * 1.05): bad.append("dist %f, expected %f" % (c["dist"], dist * 1.05))
+l0 = scene["lights"][0]["position"]; l = s["lights"][0]
+exp = [l0[0] - 0.25, l0[1] + 0.125, l0[2] + 0.125]
+if any(not near(l[i], exp[i]) for i in range(3)): bad.append("light %s, expected %s" % (l, exp))
+for key, want in (("wireframe", True), ("axes", True), ("help", True)):
+    if s[key] != want: bad.append("%s %s" % (key, s[key]))
+if s["background"] != [1.0, 1.0, 1.0]: bad.append("ctrl+w background %s" % s["background"])
+if bad: print("FAIL: " + "; ".join(bad)); sys.exit(1)
+print("ok: drag, wheel, x/X y/Y z/Z, TAB, ctrl+r, ctrl+w, ? behave as libg3x's")
+PY
+ls primitives-*.00.png >/dev/null 2>&1 && echo "ok: ctrl+p wrote $(ls primitives-*.png)" \
+  || { echo "FAIL: ctrl+p snapshot named <name>-YYMMDD-HHMM.NN.png"; ls; fail=1; }
+exit $fail
