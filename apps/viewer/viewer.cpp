@@ -152,20 +152,20 @@ void reloadIfChanged(ViewState& s, Camera& fileCamera) {
 void buildOverlay(const ViewState& s, gl::Overlay& ov) {
   ov.lines.clear();
   ov.points.clear();
-  if (s.showAxes) gl::addAxes(ov, glm::vec3(0.0f), 1.0f);
+  if (s.showAxes) addAxes(ov, glm::vec3(0.0f), 1.0f);
   if (s.mouseMovesLight || s.showAxes)
-    for (const PointLight& L : s.scene.lights) gl::addPoint(ov, L.position, glm::vec3(1.0f, 1.0f, 0.3f));
+    for (const PointLight& L : s.scene.lights) addPoint(ov, L.position, glm::vec3(1.0f, 1.0f, 0.3f));
   if (s.probe.active && !s.scene.lights.empty()) {
     const PickedPoint& p = s.probe.point;
     const PointLight& L = s.scene.lights[static_cast<std::size_t>(s.selectedLight)];
     const glm::vec3 w = glm::normalize(L.position - p.position);
     const glm::vec3 wr = 2.0f * glm::dot(p.normal, w) * p.normal - w;
     const glm::vec3 toEye = glm::normalize(s.scene.camera.position - p.position);
-    gl::addArrow(ov, p.position, p.normal, glm::vec3(0.2f, 1.0f, 0.2f));  // N
-    gl::addArrow(ov, p.position, w, glm::vec3(1.0f, 1.0f, 0.2f));         // w
-    gl::addArrow(ov, p.position, wr, glm::vec3(1.0f, 0.3f, 1.0f));        // w_r
-    gl::addArrow(ov, p.position, toEye, glm::vec3(0.2f, 1.0f, 1.0f));     // −u
-    gl::addLine(ov, p.position, L.position, glm::vec3(0.6f, 0.6f, 0.2f));
+    addArrow(ov, p.position, p.normal, glm::vec3(0.2f, 1.0f, 0.2f));  // N
+    addArrow(ov, p.position, w, glm::vec3(1.0f, 1.0f, 0.2f));         // w
+    addArrow(ov, p.position, wr, glm::vec3(1.0f, 0.3f, 1.0f));        // w_r
+    addArrow(ov, p.position, toEye, glm::vec3(0.2f, 1.0f, 1.0f));     // −u
+    addLine(ov, p.position, L.position, glm::vec3(0.6f, 0.6f, 0.2f));
   }
 }
 

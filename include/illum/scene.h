@@ -11,6 +11,7 @@
 #include "illum/material.h"
 #include "illum/mesh.h"
 #include "illum/model.h"
+#include "illum/overlay.h"
 
 namespace illum {
 
@@ -47,6 +48,7 @@ struct Scene {
   glm::vec3 background{0.0f};
   glm::vec3 ambient{1.0f};  ///< scene ambient light (course, phong, blinn-phong)
   std::vector<Object> objects;
+  std::vector<OverlayItem> overlays;  ///< unlit lines, arrows, points, axes (default none)
   RaytraceSettings raytrace;
 };
 

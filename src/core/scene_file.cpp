@@ -72,8 +72,8 @@ class SceneReader {
   Scene read(const Value& root) {
     expectObject(root, "scene");
     checkKeys(root,
-              {"camera", "lights", "model", "background", "ambient", "objects", "raytrace",
-               "$schema", "comment"},
+              {"camera", "lights", "model", "background", "ambient", "objects", "overlays",
+               "raytrace", "$schema", "comment"},
               "the scene");
     Scene scene;
     if (const Value* v = root.find("$schema")) string(*v, "$schema");
@@ -87,6 +87,11 @@ class SceneReader {
       expectArray(*v, "objects");
       for (std::size_t i = 0; i < v->items().size(); ++i)
         scene.objects.push_back(object(v->items()[i], "objects[" + std::to_string(i) + "]"));
+    }
+    if (const Value* v = root.find("overlays")) {
+      expectArray(*v, "overlays");
+      for (std::size_t i = 0; i < v->items().size(); ++i)
+        scene.overlays.push_back(overlay(v->items()[i], "overlays[" + std::to_string(i) + "]"));
     }
     return scene;
   }
@@ -270,11 +275,8 @@ class SceneReader {
       const Value* at = position ? &position->value : v.find("target");
       fail(at ? at->location() : v.location(), "camera \"position\" must differ from \"target\"");
     }
-    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(cam.up))) < 1e-6f) {
-      if (up) fail(up->location(), "\"up\" must not be parallel to the viewing direction");
-      fail(position ? position->value.location() : v.location(),
-           "the camera looks straight along \"up\" (0,0,1); give another \"up\"");
-    }
+    // Looking straight along "up" is allowed: the camera then takes +Y as its up axis
+    // (Camera::basis), so a top view needs no extra key.
     return cam;
   }
 
@@ -304,6 +306,41 @@ class SceneReader {
       out.push_back(light);
     }
     return out;
+  }
+
+  // --- overlays --------------------------------------------------------------------------
+
+  // {"type": "line", "from", "to"} | {"type": "arrow", "from", "to"} |
+  // {"type": "point", "position"} | {"type": "axes", "origin", "length"}; all take "color".
+  OverlayItem overlay(const Value& v, const std::string& field) const {
+    expectObject(v, field);
+    const Value* type = v.find("type");
+    if (!type) fail(v.location(), field + " needs a \"type\": line, arrow, point or axes");
+    const std::string& t = string(*type, "type");
+    OverlayItem it;
+    if (t == "line" || t == "arrow") {
+      checkKeys(v, {"type", "from", "to", "color"}, "a " + t + " overlay");
+      it.kind = t == "line" ? OverlayItem::Kind::Line : OverlayItem::Kind::Arrow;
+      if (const Value* x = v.find("from")) it.from = vec3(*x, "from");
+      const Value* to = v.find("to");
+      if (!to) fail(v.location(), "a " + t + " overlay needs \"to\"");
+      it.to = vec3(*to, "to");
+    } else if (t == "point") {
+      checkKeys(v, {"type", "position", "color"}, "a point overlay");
+      it.kind = OverlayItem::Kind::Point;
+      const Value* p = v.find("position");
+      if (!p) fail(v.location(), "a point overlay needs \"position\"");
+      it.from = vec3(*p, "position");
+    } else if (t == "axes") {
+      checkKeys(v, {"type", "origin", "length"}, "an axes overlay");
+      it.kind = OverlayItem::Kind::Axes;
+      if (const Value* x = v.find("origin")) it.from = vec3(*x, "origin");
+      if (const Value* x = v.find("length")) it.length = positive(*x, "length");
+    } else {
+      fail(type->location(), "unknown overlay type " + quoted(t) + "; expected one of: line, arrow, point, axes");
+    }
+    if (const Value* c = v.find("color")) it.color = color(*c, "color");
+    return it;
   }
 
   // --- model, raytrace -------------------------------------------------------------------

@@ -12,6 +12,7 @@
 
 #include "illum/error.h"
 #include "illum/gl/context.h"
+#include "illum/overlay.h"
 #include "illum/primitives.h"
 #include "illum/transform.h"
 #include "shader.h"
@@ -132,6 +133,7 @@ struct Renderer::Impl {
   GpuMesh gouraudSphere; // stands in for exact spheres in per-vertex mode
   int gouraudResolution = 0;
   std::vector<GpuMesh> meshes;  // one per scene object (empty for spheres)
+  Overlay sceneOverlay;         // the scene's own overlays, expanded by setScene
   GLuint overlayVao = 0, overlayVbo = 0;
   std::size_t overlayCapacity = 0;
   std::array<glm::vec3, kMaxLights> lp{}, la{}, ld{}, ls{};
@@ -232,6 +234,7 @@ void Renderer::setScene(const Scene& scene) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     if (scene.objects[i].kind == Object::Kind::Mesh && !scene.objects[i].mesh.triangles.empty())
       r.meshes[i].upload(scene.objects[i].mesh);
+  r.sceneOverlay = overlayGeometry(scene.overlays);
 }
 
 void Renderer::draw(const Scene& scene, const DrawOptions& o) {
@@ -298,6 +301,7 @@ void Renderer::draw(const Scene& scene, const DrawOptions& o) {
   }
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glBindVertexArray(0);
+  drawOverlay(scene, r.sceneOverlay, o);
 }
 
 void Renderer::drawOverlay(const Scene& scene, const Overlay& ov, const DrawOptions& o) {

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <glm/geometric.hpp>
 
 #include "embree_scene.h"
 #include "illum/error.h"
 #include "illum/render.h"
+#include "overlay_raster.h"
 #include "progress.h"
 
 namespace illum {
@@ -24,6 +26,7 @@ struct Frame {
   ShadingContext ctx;
   glm::vec3 forward;
   int width, height;
+  std::vector<float>* depth;  ///< eye-space depth per pixel, for overlays (or nullptr)
 };
 
 // Colour of a primary ray's hit (SPEC §2 at the hit point).
@@ -58,8 +61,13 @@ void shadeSpan(const Frame& f, Image& img, int i0, int n, int j) {
   rt::SurfaceHit hits[8];
   bool found[8];
   f.embree.intersect8(rays, tnear, tfar, valid, hits, found);
-  for (int k = 0; k < n; ++k)
+  for (int k = 0; k < n; ++k) {
     img.at(i0 + k, j) = found[k] ? shadeHit(f, rays[k], hits[k]) : f.scene.background;
+    if (f.depth)
+      (*f.depth)[static_cast<std::size_t>(j) * f.width + i0 + k] =
+          found[k] ? hits[k].t * glm::dot(rays[k].direction, f.forward)
+                   : std::numeric_limits<float>::infinity();
+  }
 }
 
 }  // namespace
@@ -69,7 +77,10 @@ Image render(const Scene& scene, const RenderOptions& options) {
     throw InputError("image size must be positive, got " + std::to_string(options.width) + "x" +
                      std::to_string(options.height));
   const rt::EmbreeScene embree(scene);
-  Frame f{scene, embree, {}, scene.camera.forward(), options.width, options.height};
+  std::vector<float> depth;
+  if (!scene.overlays.empty()) depth.resize(static_cast<std::size_t>(options.width) * options.height);
+  Frame f{scene, embree, {}, scene.camera.forward(), options.width, options.height,
+          scene.overlays.empty() ? nullptr : &depth};
   f.ctx.model = options.model.value_or(scene.model);
   f.ctx.components = options.components;
   f.ctx.sceneAmbient = scene.ambient;
@@ -102,6 +113,8 @@ Image render(const Scene& scene, const RenderOptions& options) {
                       });
   }
   if (cancelled) throw Interrupted();
+  if (!scene.overlays.empty())
+    rt::rasterizeOverlay(img, depth, scene.camera, overlayGeometry(scene.overlays));
   return img;
 }
 

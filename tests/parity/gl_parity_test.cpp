@@ -47,7 +47,7 @@ void expectGlMatchesCpu(const Scene& s, int w, int h, std::optional<Model> model
 }
 
 const char* kScenes[] = {"scenes/sphere.json", "scenes/primitives.json", "scenes/two-lights.json",
-                         "scenes/decompose.json"};
+                         "scenes/decompose.json", "scenes/overlays.json"};
 
 }  // namespace
 

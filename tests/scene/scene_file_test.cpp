@@ -552,8 +552,9 @@ TEST(SceneFileErrors, Camera) {
   EXPECT_SCENE_ERROR(R"({"camera": {"position": [1,1,1], "target": [1,1,1]}})", 1, 25,
                      "camera \"position\" must differ from \"target\"");
   EXPECT_SCENE_ERROR(R"({"camera": {"up": [0,0,0]}})", 1, 19, "\"up\" must not be the zero vector");
-  EXPECT_SCENE_ERROR(R"({"camera": {"up": [1,1,1]}})", 1, 19, "\"up\" must not be parallel");
-  EXPECT_SCENE_ERROR(R"({"camera": {"position": [0,0,5]}})", 1, 25, "give another \"up\"");
+  // Looking along "up" is a top view, not an error: the camera falls back to +Y as up.
+  EXPECT_NO_THROW(parseScene(R"({"camera": {"up": [1,1,1]}})"));
+  EXPECT_NO_THROW(parseScene(R"({"camera": {"position": [0,0,5]}})"));
 }
 
 TEST(SceneFileErrors, Transforms) {
@@ -626,6 +627,35 @@ TEST(SceneFileErrors, LoadScene) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), bad + ":2:45: \"radius\" must be > 0, got -1");
   }
+}
+
+
+TEST(SceneFile, Overlays) {
+  const Scene s = parseScene(R"({"overlays": [
+    {"type": "line", "from": [0,0,0], "to": [1,2,3], "color": [1,0,0]},
+    {"type": "arrow", "to": [0,0,2]},
+    {"type": "point", "position": [5,5,5], "color": [0,1,0]},
+    {"type": "axes", "origin": [1,1,1], "length": 2}]})");
+  ASSERT_EQ(s.overlays.size(), 4u);
+  EXPECT_EQ(s.overlays[0].kind, OverlayItem::Kind::Line);
+  EXPECT_EQ(s.overlays[0].to, glm::vec3(1, 2, 3));
+  EXPECT_EQ(s.overlays[0].color, glm::vec3(1, 0, 0));
+  EXPECT_EQ(s.overlays[1].kind, OverlayItem::Kind::Arrow);
+  EXPECT_EQ(s.overlays[1].from, glm::vec3(0.0f));
+  EXPECT_EQ(s.overlays[1].color, glm::vec3(1.0f));
+  EXPECT_EQ(s.overlays[2].from, glm::vec3(5.0f));
+  EXPECT_EQ(s.overlays[3].length, 2.0f);
+  const OverlayGeometry g = overlayGeometry(s.overlays);
+  EXPECT_EQ(g.lines.size(), 2u * (1 + 5 + 15));  // a line, an arrow (5 segments), axes (3 arrows)
+  EXPECT_EQ(g.points.size(), 1u);
+}
+
+TEST(SceneFileErrors, Overlays) {
+  EXPECT_SCENE_ERROR(R"({"overlays": [{"type": "circle"}]})", 1, 24, "unknown overlay type \"circle\"");
+  EXPECT_SCENE_ERROR(R"({"overlays": [{"type": "line", "from": [0,0,0]}]})", 1, 15, "needs \"to\"");
+  EXPECT_SCENE_ERROR(R"({"overlays": [{"from": [0,0,0]}]})", 1, 15, "needs a \"type\"");
+  EXPECT_SCENE_ERROR(R"({"overlays": [{"type": "point", "position": [0,0,0], "width": 3}]})", 1, 54,
+                     "unknown key \"width\"");
 }
 
 }  // namespace

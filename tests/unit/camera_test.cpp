@@ -121,3 +121,16 @@ TEST(Camera, MatricesMatchGluLookAtAndPerspective) {
   EXPECT_NEAR(x, 123.5f, 1e-3f);
   EXPECT_NEAR(y, 45.5f, 1e-3f);
 }
+
+TEST(Camera, TopViewFallsBackToYUp) {
+  Camera c;
+  c.position = glm::vec3(0.0f, 0.0f, 5.0f);  // straight above the target, along the up hint
+  glm::vec3 r, u, f;
+  c.basis(r, u, f);
+  expectVec(f, glm::vec3(0, 0, -1));
+  expectVec(r, glm::vec3(1, 0, 0));
+  expectVec(u, glm::vec3(0, 1, 0));
+  float x = 0, y = 0;
+  ASSERT_TRUE(c.project(glm::vec3(0.0f, 1.0f, 0.0f), 100, 100, x, y));
+  EXPECT_LT(y, 50.0f);  // +Y is towards the top of the picture
+}

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "illum/image.h"
+#include "illum/overlay.h"
 #include "illum/render.h"
 #include "illum/scene.h"
 
@@ -22,28 +23,8 @@ enum class Shading {
 /// Parses "per-pixel" or "per-vertex"; throws InputError listing both otherwise.
 Shading parseShading(const std::string& name);
 
-/// A flat-coloured, unlit line segment / point for overlays (normals, light, axes).
-struct OverlayVertex {
-  glm::vec3 position;
-  glm::vec3 color;
-};
-
-/// Unlit overlays drawn over the lit surfaces: GL_LINES pairs and GL_POINTS.
-struct Overlay {
-  std::vector<OverlayVertex> lines;   ///< two vertices per segment
-  std::vector<OverlayVertex> points;
-  float pointSize = 6.0f;             ///< in pixels (default 6)
-  bool onTop = false;                 ///< ignore the depth buffer (default: hidden by surfaces)
-};
-
-/// Adds the segment a-b.
-void addLine(Overlay& o, glm::vec3 a, glm::vec3 b, glm::vec3 color);
-/// Adds an arrow from `origin` along `vector` (shaft and a four-line head, 15 % long).
-void addArrow(Overlay& o, glm::vec3 origin, glm::vec3 vector, glm::vec3 color);
-/// Adds a point.
-void addPoint(Overlay& o, glm::vec3 p, glm::vec3 color);
-/// Adds the axes at `origin`: x red, y green, z blue, each `length` long.
-void addAxes(Overlay& o, glm::vec3 origin, float length);
+/// Unlit overlays drawn over the lit surfaces (see illum/overlay.h).
+using Overlay = OverlayGeometry;
 
 /// Options of one frame.
 struct DrawOptions {

@@ -1,0 +1,18 @@
+#pragma once
+// Drawing unlit overlays into a CPU-rendered image the way OpenGL rasterises GL_LINES and
+// GL_POINTS (one fragment per column or row along the major axis; square points), with a
+// depth test against the surfaces' eye-space depth.
+
+#include <vector>
+
+#include "illum/camera.h"
+#include "illum/image.h"
+#include "illum/overlay.h"
+
+namespace illum::rt {
+
+/// `depth[j*W+i]` is the eye-space depth of pixel (i,j)'s surface (infinity for none).
+void rasterizeOverlay(Image& img, const std::vector<float>& depth, const Camera& camera,
+                      const OverlayGeometry& overlay);
+
+}  // namespace illum::rt
