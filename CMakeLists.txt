@@ -32,6 +32,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -47,7 +48,7 @@ target_include_directories(illum_core PUBLIC
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(illum_core
   PUBLIC glm::glm
-  PRIVATE embree TBB::tbb assimp::assimp nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+  PRIVATE embree TBB::tbb assimp::assimp nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(illum_core PRIVATE
   ILLUM_FONT_DIR="/usr/share/fonts/truetype/dejavu")
 
@@ -90,7 +91,5 @@ if(ILLUM_BUILD_TESTS)
 endif()
 if(ILLUM_BUILD_BENCH)
   find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_subdirectory(bench)
-  endif()
+  add_subdirectory(bench)  # the benchmark binary itself needs Google Benchmark
 endif()

@@ -73,6 +73,7 @@ hyperfine --style basic --warmup "$warmup" --runs "$runs" --export-json empty.hy
 
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)" | tee -a machine.txt >&2
 
+# shellcheck disable=SC2086  # one argument per scene name
 python3 - "$width" "$height" $scenes <<'EOF'
 import json, re, sys
 width, height = int(sys.argv[1]), int(sys.argv[2])

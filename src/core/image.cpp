@@ -15,6 +15,7 @@
 #include <stb_image_write.h>
 
 #include "illum/error.h"
+#include "png_writer.h"
 
 namespace illum {
 
@@ -90,10 +91,10 @@ void writeAtomically(const std::string& path, Encode encode) {
 }  // namespace
 
 void writePng(const Image8& img, const std::string& path) {
-  stbi_write_png_compression_level = 1;  // fast: large renders are written in a blink
+  const std::string bytes = encodePng(img.rgb.data(), img.width, img.height);
   writeAtomically(path, [&](PngSink* sink) {
-    return stbi_write_png_to_func(writeCallback, sink, img.width, img.height, 3, img.rgb.data(),
-                                  img.width * 3);
+    writeCallback(sink, const_cast<char*>(bytes.data()), static_cast<int>(bytes.size()));
+    return 1;
   });
 }
 

@@ -87,6 +87,8 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
   rtcSetDeviceErrorFunction(device_, embreeError, nullptr);
   scene_ = rtcNewScene(device_);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_LOW);
+  // Watertight triangle tests: no ray slips between two triangles along a shared edge.
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
 
   for (unsigned i = 0; i < scene.objects.size(); ++i) {
     const Object& obj = scene.objects[i];
@@ -115,6 +117,9 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
   for (std::size_t k = 0; k < meshes_.size(); ++k) {
     MeshGeom& g = meshes_[k];
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // A fast (Morton) build: a one-frame render of a million triangles is dominated by the
+    // build, and the lower-quality tree costs only ~10 % more traversal (docs/performance.md).
+    rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_LOW);
     // The buffer holds one padding vertex (Embree reads vertices with 16-byte loads).
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                g.positions.data(), 0, sizeof(glm::vec3), g.positions.size() - 1);
