@@ -19,3 +19,10 @@ if(TARGET benchmark::benchmark)
   target_compile_definitions(illum_bench PRIVATE
     ILLUM_BENCH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 endif()
+
+# gl_bench: frame times of the OpenGL renderer against a minimal GL program (same shader,
+# same buffers) and against libg3x-style immediate mode (glBegin/glEnd, fixed function).
+# Plain main, no Google Benchmark; bench/compare_gl.sh BUILD_DIR runs it.
+add_executable(gl_bench gl_bench.cpp)
+target_include_directories(gl_bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(gl_bench PRIVATE illum::gl PkgConfig::EPOXY)

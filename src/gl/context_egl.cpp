@@ -46,13 +46,14 @@ bool hasExtension(const char* list, const char* name) {
   return false;
 }
 
-// A 3.3 core context on an initialised display without a config or surface
-// (EGL_KHR_no_config_context + EGL_KHR_surfaceless_context); nullptr if it fails.
-EGLContext coreContext(EGLDisplay d) {
+// A 3.3 core or compatibility context on an initialised display without a config or
+// surface (EGL_KHR_no_config_context + EGL_KHR_surfaceless_context); nullptr if it fails.
+EGLContext makeContext(EGLDisplay d, Profile profile) {
   if (!eglBindAPI(EGL_OPENGL_API)) return EGL_NO_CONTEXT;
+  const EGLint bit = profile == Profile::Core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
+                                              : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
   const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                            EGL_NONE};
+                            EGL_CONTEXT_OPENGL_PROFILE_MASK, bit, EGL_NONE};
   EGLContext c = eglCreateContext(d, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
   if (c == EGL_NO_CONTEXT) return c;
   if (!eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) {
@@ -62,11 +63,11 @@ EGLContext coreContext(EGLDisplay d) {
   return c;
 }
 
-std::unique_ptr<Context> tryDisplay(EGLDisplay d, const std::string& kind) {
+std::unique_ptr<Context> tryDisplay(EGLDisplay d, const std::string& kind, Profile profile) {
   if (d == EGL_NO_DISPLAY) return nullptr;
   EGLint major = 0, minor = 0;
   if (!eglInitialize(d, &major, &minor)) return nullptr;
-  EGLContext c = coreContext(d);
+  EGLContext c = makeContext(d, profile);
   if (c == EGL_NO_CONTEXT) {
     eglTerminate(d);
     return nullptr;
@@ -74,7 +75,7 @@ std::unique_ptr<Context> tryDisplay(EGLDisplay d, const std::string& kind) {
   return std::make_unique<EglContext>(d, c, kind);
 }
 
-std::unique_ptr<Context> tryDevices() {
+std::unique_ptr<Context> tryDevices(Profile profile) {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!hasExtension(client, "EGL_EXT_platform_device") || !epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_device_enumeration"))
     return nullptr;
@@ -86,22 +87,22 @@ std::unique_ptr<Context> tryDevices() {
     // Mesa lists its software rasteriser as a device too: leave it to the surfaceless path.
     const char* ext = eglQueryDeviceStringEXT(dev, EGL_EXTENSIONS);
     if (hasExtension(ext, "EGL_MESA_device_software")) continue;
-    auto ctx = tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, dev, nullptr), "EGL device");
+    auto ctx = tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, dev, nullptr), "EGL device", profile);
     if (ctx) return ctx;
   }
   return nullptr;
 }
 
-std::unique_ptr<Context> trySurfaceless() {
+std::unique_ptr<Context> trySurfaceless(Profile profile) {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!hasExtension(client, "EGL_MESA_platform_surfaceless")) return nullptr;
   return tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
-                    "EGL surfaceless");
+                    "EGL surfaceless", profile);
 }
 
 }  // namespace
 
-std::unique_ptr<Context> createHeadlessContext() {
+std::unique_ptr<Context> createHeadlessContext(Profile profile) {
   const char* force = std::getenv("ILLUM_EGL_PLATFORM");
   const std::string f = force ? force : "";
   if (!f.empty() && f != "device" && f != "surfaceless")
@@ -109,11 +110,11 @@ std::unique_ptr<Context> createHeadlessContext() {
   if (!epoxy_has_egl())
     throw GlError("no EGL library found (install libegl1 and libegl-mesa0)");
   std::unique_ptr<Context> ctx;
-  if (f != "surfaceless") ctx = tryDevices();
-  if (!ctx && f != "device") ctx = trySurfaceless();
+  if (f != "surfaceless") ctx = tryDevices(profile);
+  if (!ctx && f != "device") ctx = trySurfaceless(profile);
   if (!ctx)
-    throw GlError(f == "device" ? "no EGL device offers an OpenGL 3.3 core context"
-                                : "cannot create a headless OpenGL 3.3 core context through EGL "
+    throw GlError(f == "device" ? "no EGL device offers an OpenGL 3.3 context"
+                                : "cannot create a headless OpenGL 3.3 context through EGL "
                                   "(install libegl-mesa0 and libgl1-mesa-dri for llvmpipe)");
   return ctx;
 }

@@ -132,8 +132,12 @@ struct Renderer::Impl {
   GpuMesh cube;          // impostor proxy of exact spheres
   GpuMesh gouraudSphere; // stands in for exact spheres in per-vertex mode
   int gouraudResolution = 0;
-  std::vector<GpuMesh> meshes;  // one per scene object (empty for spheres)
-  Overlay sceneOverlay;         // the scene's own overlays, expanded by setScene
+  std::vector<GpuMesh> meshes;            // uploaded meshes, indexed by MeshHandle::id
+  std::vector<MeshHandle> sceneMeshes;    // setScene's handle per object (-1 for spheres)
+  Overlay sceneOverlay;                   // the scene's own overlays, expanded by setScene
+  DrawOptions options;                    // of the frame being drawn
+  glm::mat4 clipFromWorld{1.0f};
+  const LitProgram* bound = nullptr;      // the program in use
   GLuint overlayVao = 0, overlayVbo = 0;
   std::size_t overlayCapacity = 0;
   std::array<glm::vec3, kMaxLights> lp{}, la{}, ld{}, ls{};
@@ -170,8 +174,21 @@ struct Renderer::Impl {
     glUniform1i(p.perVertex, o.shading == Shading::PerVertex ? 1 : 0);
   }
 
-  void setObjectUniforms(const LitProgram& p, const Object& obj, const glm::mat4& M) {
-    const Material& m = obj.material;
+  // Binds a program, with its culling state: meshes two-sided, sphere proxies by back faces.
+  void use(const LitProgram& p) {
+    if (bound == &p) return;
+    glUseProgram(p.id);
+    if (&p == &sphereProgram) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_FRONT);
+    } else {
+      glDisable(GL_CULL_FACE);
+      glFrontFace(GL_CCW);
+    }
+    bound = &p;
+  }
+
+  void setObjectUniforms(const LitProgram& p, const Material& m, const glm::mat4& M) {
     glUniform3fv(p.color, 1, glm::value_ptr(m.color));
     glUniform1f(p.ambi, m.ambi);
     glUniform1f(p.diff, m.diff);
@@ -229,78 +246,107 @@ void Renderer::setScene(const Scene& scene) {
   if (scene.lights.size() > static_cast<std::size_t>(kMaxLights))
     throw InputError("the OpenGL renderer draws at most " + std::to_string(kMaxLights) +
                      " lights; the scene has " + std::to_string(scene.lights.size()));
-  for (GpuMesh& m : r.meshes) m.release();
-  r.meshes.assign(scene.objects.size(), GpuMesh{});
+  for (MeshHandle h : r.sceneMeshes)
+    if (h.id >= 0) releaseMesh(h);
+  r.sceneMeshes.assign(scene.objects.size(), MeshHandle{});
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     if (scene.objects[i].kind == Object::Kind::Mesh && !scene.objects[i].mesh.triangles.empty())
-      r.meshes[i].upload(scene.objects[i].mesh);
+      r.sceneMeshes[i] = uploadMesh(scene.objects[i].mesh);
   r.sceneOverlay = overlayGeometry(scene.overlays);
 }
 
-void Renderer::draw(const Scene& scene, const DrawOptions& o) {
+Renderer::MeshHandle Renderer::uploadMesh(const Mesh& mesh) {
   Impl& r = *impl_;
-  if (r.meshes.size() != scene.objects.size())
-    throw std::logic_error("Renderer::draw: call setScene after changing the scene's objects");
-  if (o.shading == Shading::PerVertex && r.gouraudResolution != o.sphereResolution) {
+  int id = -1;
+  for (std::size_t i = 0; i < r.meshes.size() && id < 0; ++i)
+    if (r.meshes[i].vao == 0) id = static_cast<int>(i);
+  if (id < 0) {
+    id = static_cast<int>(r.meshes.size());
+    r.meshes.emplace_back();
+  }
+  r.meshes[static_cast<std::size_t>(id)].upload(mesh);
+  return MeshHandle{id};
+}
+
+void Renderer::releaseMesh(MeshHandle h) {
+  Impl& r = *impl_;
+  if (h.id >= 0 && static_cast<std::size_t>(h.id) < r.meshes.size()) r.meshes[static_cast<std::size_t>(h.id)].release();
+}
+
+void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
+  Impl& r = *impl_;
+  if (frame.lights.size() > static_cast<std::size_t>(kMaxLights))
+    throw InputError("the OpenGL renderer draws at most " + std::to_string(kMaxLights) +
+                     " lights; the scene has " + std::to_string(frame.lights.size()));
+  if (r.gouraudResolution != o.sphereResolution &&
+      (o.shading == Shading::PerVertex || o.wireframe)) {
     r.gouraudSphere.release();
     r.gouraudSphere.upload(makeSphere(1.0f, o.sphereResolution));
     r.gouraudResolution = o.sphereResolution;
   }
+  r.options = o;
   const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
-  const glm::mat4 clipFromWorld = scene.camera.clipFromView(aspect) * scene.camera.viewFromWorld();
+  r.clipFromWorld = frame.camera.clipFromView(aspect) * frame.camera.viewFromWorld();
   glViewport(0, 0, o.width, o.height);
-  glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+  glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   glPolygonMode(GL_FRONT_AND_BACK, o.wireframe ? GL_LINE : GL_FILL);
+  r.setFrameUniforms(r.sphereProgram, frame, o, r.clipFromWorld);
+  r.setFrameUniforms(r.meshProgram, frame, o, r.clipFromWorld);  // leaves the mesh program bound
+  r.bound = &r.meshProgram;
+  glDisable(GL_CULL_FACE);  // two-sided meshes: the side facing the viewer is lit (SPEC §7)
+}
 
-  // Meshes (and, per vertex, tessellated stand-ins for the exact spheres).
-  r.setFrameUniforms(r.meshProgram, scene, o, clipFromWorld);
-  glDisable(GL_CULL_FACE);  // two-sided: the side facing the viewer is lit (SPEC §7)
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const Object& obj = scene.objects[i];
-    if (obj.kind == Object::Kind::Mesh) {
-      if (r.meshes[i].indexCount == 0) continue;
-      r.setObjectUniforms(r.meshProgram, obj, obj.worldFromObject);
-      r.meshes[i].draw();
-    } else if (o.shading == Shading::PerVertex) {
-      r.setObjectUniforms(r.meshProgram, obj, obj.worldFromObject);
-      r.gouraudSphere.draw();
-    }
+void Renderer::drawMesh(MeshHandle h, const Material& m, const glm::mat4& worldFromObject) {
+  Impl& r = *impl_;
+  if (h.id < 0 || static_cast<std::size_t>(h.id) >= r.meshes.size()) return;
+  const GpuMesh& mesh = r.meshes[static_cast<std::size_t>(h.id)];
+  if (mesh.indexCount == 0) return;
+  r.use(r.meshProgram);
+  r.setObjectUniforms(r.meshProgram, m, worldFromObject);
+  mesh.draw();
+}
+
+void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
+  Impl& r = *impl_;
+  if (r.options.shading == Shading::PerVertex || r.options.wireframe) {
+    // Gouraud needs vertices, and a wireframe needs edges: a tessellated stand-in.
+    r.use(r.meshProgram);
+    r.setObjectUniforms(r.meshProgram, m, worldFromObject);
+    r.gouraudSphere.draw();
+    return;
   }
-  // Exact spheres, per pixel: ray-cast in the fragment shader over the back faces of their
-  // bounding box (front faces culled), writing their true depth.
-  if (o.shading == Shading::PerPixel && !o.wireframe) {
-    r.setFrameUniforms(r.sphereProgram, scene, o, clipFromWorld);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_FRONT);
-    // A mirroring transform reverses the proxy's winding: handled per object below.
-    for (const Object& obj : scene.objects) {
-      if (obj.kind != Object::Kind::Sphere) continue;
-      glFrontFace(glm::determinant(glm::mat3(obj.worldFromObject)) < 0.0f ? GL_CW : GL_CCW);
-      r.setObjectUniforms(r.sphereProgram, obj, obj.worldFromObject);
-      r.cube.draw();
-    }
-    glFrontFace(GL_CCW);
-    glDisable(GL_CULL_FACE);
-  } else if (o.wireframe && o.shading == Shading::PerPixel) {
-    // Wireframe of an exact sphere: its tessellated stand-in's edges.
-    if (r.gouraudResolution != o.sphereResolution) {
-      r.gouraudSphere.release();
-      r.gouraudSphere.upload(makeSphere(1.0f, o.sphereResolution));
-      r.gouraudResolution = o.sphereResolution;
-    }
-    for (const Object& obj : scene.objects) {
-      if (obj.kind != Object::Kind::Sphere) continue;
-      r.setObjectUniforms(r.meshProgram, obj, obj.worldFromObject);
-      r.gouraudSphere.draw();
-    }
-  }
+  // Per pixel: ray-cast in the fragment shader over the back faces of the bounding box
+  // (front faces culled), writing the sphere's true depth.
+  r.use(r.sphereProgram);
+  r.setObjectUniforms(r.sphereProgram, m, worldFromObject);
+  // A mirroring transform reverses the proxy's winding.
+  glFrontFace(glm::determinant(glm::mat3(worldFromObject)) < 0.0f ? GL_CW : GL_CCW);
+  r.cube.draw();
+}
+
+void Renderer::endFrame() {
+  Impl& r = *impl_;
+  r.use(r.meshProgram);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glBindVertexArray(0);
+}
+
+void Renderer::draw(const Scene& scene, const DrawOptions& o) {
+  Impl& r = *impl_;
+  if (r.sceneMeshes.size() != scene.objects.size())
+    throw std::logic_error("Renderer::draw: call setScene after changing the scene's objects");
+  beginFrame(scene, o);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (scene.objects[i].kind == Object::Kind::Mesh)
+      drawMesh(r.sceneMeshes[i], scene.objects[i].material, scene.objects[i].worldFromObject);
+  for (const Object& obj : scene.objects)
+    if (obj.kind == Object::Kind::Sphere) drawSphere(obj.material, obj.worldFromObject);
+  endFrame();
   drawOverlay(scene, r.sceneOverlay, o);
 }
 

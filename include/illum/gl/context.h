@@ -26,9 +26,15 @@ class Context {
   virtual std::string description() const = 0;
 };
 
-/// A headless OpenGL 3.3 core context through EGL, already current. Tries the EGL device
-/// platform (a real GPU) first, then Mesa's surfaceless platform; ILLUM_EGL_PLATFORM=device
-/// or =surfaceless forces one. Throws GlError saying what is missing.
-std::unique_ptr<Context> createHeadlessContext();
+/// Which OpenGL profile a context offers.
+enum class Profile {
+  Core,           ///< OpenGL 3.3 core (the renderer's)
+  Compatibility,  ///< a compatibility profile where OpenGL 1.x calls work (legacy drawing)
+};
+
+/// A headless OpenGL context through EGL, already current. Tries the EGL device platform
+/// (a real GPU) first, then Mesa's surfaceless platform; ILLUM_EGL_PLATFORM=device or
+/// =surfaceless forces one. Throws GlError saying what is missing.
+std::unique_ptr<Context> createHeadlessContext(Profile profile = Profile::Core);
 
 }  // namespace illum::gl

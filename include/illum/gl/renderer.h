@@ -47,11 +47,31 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  /// A mesh uploaded into GPU buffers.
+  struct MeshHandle {
+    int id = -1;
+  };
+
   /// Uploads the scene's meshes into buffers (once; call again when the geometry changes).
   void setScene(const Scene& scene);
   /// Draws the scene (materials, lights and camera are read each frame, without allocating)
   /// into the bound framebuffer; clears it with the background first.
   void draw(const Scene& scene, const DrawOptions& options);
+
+  // The same, piece by piece (the program API's immediate style):
+  /// Uploads a mesh; the handle stays valid until releaseMesh or the renderer's end.
+  MeshHandle uploadMesh(const Mesh& mesh);
+  /// Frees an uploaded mesh.
+  void releaseMesh(MeshHandle handle);
+  /// Starts a frame with the camera, lights, model, ambient and background of `frame`
+  /// (its objects are ignored): viewport, clear, per-frame uniforms.
+  void beginFrame(const Scene& frame, const DrawOptions& options);
+  /// Draws an uploaded mesh placed by worldFromObject, with material m.
+  void drawMesh(MeshHandle handle, const Material& m, const glm::mat4& worldFromObject);
+  /// Draws an exact sphere: the unit sphere mapped by worldFromObject.
+  void drawSphere(const Material& m, const glm::mat4& worldFromObject);
+  /// Ends the frame (restores the state overlays and UI expect).
+  void endFrame();
   /// Draws unlit overlays with the scene's camera (after draw()).
   void drawOverlay(const Scene& scene, const Overlay& overlay, const DrawOptions& options);
 
