@@ -1,37 +1,23 @@
 #include "input.h"
 
-#include <sys/stat.h>
-
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <glm/geometric.hpp>
 
+#include "illum/interaction.h"
 #include "illum/model.h"
 #include "illum/shading/shading.h"
 
 namespace illum::viewer {
-namespace {
-constexpr float kRadPerPixel = 0.005f;  // libg3x's mouse speed
-constexpr float kZoomStep = 1.05f;
 
-// Spherical coordinates of a light about the origin (libg3x's lights orbit the origin).
-void lightSpherical(glm::vec3 p, float& theta, float& phi, float& dist) {
-  dist = glm::length(p);
-  theta = std::atan2(p.y, p.x);
-  phi = dist > 0.0f ? std::asin(glm::clamp(p.z / dist, -1.0f, 1.0f)) : 0.0f;
-}
-glm::vec3 fromSpherical(float theta, float phi, float dist) {
-  return dist * glm::vec3(std::cos(theta) * std::cos(phi), std::sin(theta) * std::cos(phi), std::sin(phi));
-}
-}  // namespace
-
-void ViewState::applyCamera() { scene.camera.setSpherical(theta, phi, dist); }
+void ViewState::applyCamera() { Orbit{theta, phi, dist}.apply(scene.camera); }
 
 void ViewState::readCamera() {
-  theta = scene.camera.theta();
-  phi = scene.camera.phi();
-  dist = scene.camera.dist();
+  const Orbit o = Orbit::of(scene.camera);
+  theta = o.theta;
+  phi = o.phi;
+  dist = o.dist;
 }
 
 void mouseDrag(ViewState& s, double x, double y) {
@@ -41,38 +27,27 @@ void mouseDrag(ViewState& s, double x, double y) {
   if (std::abs(x - s.pressX) + std::abs(y - s.pressY) > 2.0) s.dragged = true;
   if (s.leftDown) {
     if (s.mouseMovesLight && !s.scene.lights.empty()) {
-      // libg3x light mode: θ += 0.005·dx, φ −= 0.005·dy.
-      PointLight& L = s.scene.lights[static_cast<std::size_t>(s.selectedLight)];
-      float t, p, d;
-      lightSpherical(L.position, t, p, d);
-      p = glm::clamp(p - kRadPerPixel * dy, -1.5707f, 1.5707f);
-      L.position = fromSpherical(t + kRadPerPixel * dx, p, d);
+      orbitLight(s.scene.lights[static_cast<std::size_t>(s.selectedLight)], dx, dy);
     } else {
-      // libg3x camera: θ = θ0 − 0.005·dx, φ = φ0 + 0.005·dy (φ not clamped; up flips).
-      s.theta -= kRadPerPixel * dx;
-      s.phi += kRadPerPixel * dy;
+      Orbit o{s.theta, s.phi, s.dist};
+      o.drag(dx, dy);
+      s.theta = o.theta;
+      s.phi = o.phi;
       s.applyCamera();
     }
   } else if (s.middleDown) {
-    // Pan (libg3x 6e): move camera and target together across the view, so that the point
-    // under the cursor at the target's depth follows the cursor.
-    Camera& c = s.scene.camera;
-    glm::vec3 r, u, f;
-    c.basis(r, u, f);
-    const float scale = 2.0f * c.dist() * std::tan(glm::radians(c.fovy) * 0.5f) / s.viewHeight;
-    const glm::vec3 move = (-dx * r + dy * u) * scale;
-    c.target += move;
-    c.position += move;
+    panCamera(s.scene.camera, dx, dy, s.viewHeight);
   }
 }
 
 void mouseWheel(ViewState& s, double steps) {
-  const float k = std::pow(kZoomStep, static_cast<float>(steps));
   if (s.mouseMovesLight && !s.scene.lights.empty()) {
-    s.scene.lights[static_cast<std::size_t>(s.selectedLight)].position *= k;
+    wheelLight(s.scene.lights[static_cast<std::size_t>(s.selectedLight)], steps);
     return;
   }
-  s.dist *= k;  // wheel up: dist × 1.05, down: ÷ 1.05 (libg3x 6e)
+  Orbit o{s.theta, s.phi, s.dist};
+  o.wheel(steps);
+  s.dist = o.dist;
   s.applyCamera();
 }
 
@@ -103,23 +78,6 @@ void probeAt(ViewState& s, double x, double y) {
 void moveLight(ViewState& s, glm::vec3 delta) {
   if (s.scene.lights.empty()) return;
   s.scene.lights[static_cast<std::size_t>(s.selectedLight)].position += delta;
-}
-
-std::string snapshotName(const std::string& name, const std::string& ext) {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%y%m%d-%H%M", &tm);
-  for (int n = 0; n < 100; ++n) {
-    char file[512];
-    std::snprintf(file, sizeof file, "%s-%s.%02d.%s", name.c_str(), stamp, n, ext.c_str());
-    struct stat st;
-    if (stat(file, &st) != 0) return file;
-  }
-  char file[512];
-  std::snprintf(file, sizeof file, "%s-%s.99.%s", name.c_str(), stamp, ext.c_str());
-  return file;
 }
 
 }  // namespace illum::viewer

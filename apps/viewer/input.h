@@ -13,7 +13,5 @@ void mouseWheel(ViewState& s, double steps);
 void probeAt(ViewState& s, double x, double y);
 /// Moves the selected light by `delta` along the world axes (x/X, y/Y, z/Z: ∓/± 0.125).
 void moveLight(ViewState& s, glm::vec3 delta);
-/// The snapshot file name libg3x uses, `<name>-YYMMDD-HHMM.NN.<ext>`, with the first free NN.
-std::string snapshotName(const std::string& name, const std::string& ext);
 
 }  // namespace illum::viewer

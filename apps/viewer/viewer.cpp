@@ -18,6 +18,7 @@
 #include "illum/error.h"
 #include "illum/gl/renderer.h"
 #include "illum/gl/window.h"
+#include "illum/interaction.h"
 #include "illum/scene_file.h"
 #include "input.h"
 #include "panels.h"
@@ -26,7 +27,7 @@ namespace illum::viewer {
 namespace {
 
 constexpr int kPanelWidth = 380;
-constexpr float kLightStep = 0.125f;  // libg3x's x/X y/Y z/Z step
+constexpr float kLightStep = kLightKeyStep;  // libg3x's x/X y/Y z/Z step
 
 long long mtimeOf(const std::string& path) {
   struct stat st;
