@@ -1,16 +1,37 @@
-# Every *_test.cpp under tests/ goes into one GoogleTest binary; every tests/cli/*.sh is a
-# ctest of its own, run with the path of the illum executable and the source tree.
+# tests/**/*_test.cpp go into two GoogleTest binaries: illum_gl_tests (tests/parity/, which
+# need an OpenGL context, headless through EGL) and illum_tests (everything else). Every
+# tests/cli/*.sh is a ctest of its own, run with the illum executable, the source tree and a
+# scratch folder.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE ILLUM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(illum_tests ${ILLUM_TEST_SOURCES})
-target_link_libraries(illum_tests PRIVATE illum::core illum::gl PkgConfig::EPOXY GTest::gtest GTest::gtest_main)
-target_include_directories(illum_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(illum_tests PRIVATE
-  ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  ILLUM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
+file(GLOB_RECURSE ILLUM_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parity/*_test.cpp)
+list(REMOVE_ITEM ILLUM_TEST_SOURCES ${ILLUM_GL_TEST_SOURCES})
+
+# Mesa's llvmpipe keeps a few allocations of its JIT threads for the life of the process; under
+# the sanitizers, leak checking is off for the processes that create a GL context (memory
+# errors are still checked there), and on for everything else.
+set(ILLUM_GL_TEST_PROPERTIES TIMEOUT 300)
+if(ILLUM_SANITIZE)
+  list(APPEND ILLUM_GL_TEST_PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
+
+foreach(binary illum_tests illum_gl_tests)
+  if(binary STREQUAL "illum_tests")
+    add_executable(${binary} ${ILLUM_TEST_SOURCES})
+  else()
+    add_executable(${binary} ${ILLUM_GL_TEST_SOURCES})
+    target_link_libraries(${binary} PRIVATE PkgConfig::EPOXY)
+  endif()
+  target_link_libraries(${binary} PRIVATE illum::core illum::gl GTest::gtest GTest::gtest_main)
+  target_include_directories(${binary} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${binary} PRIVATE
+    ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    ILLUM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
+endforeach()
 gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
 
 file(GLOB ILLUM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${ILLUM_CLI_TESTS})
@@ -18,5 +39,9 @@ foreach(script ${ILLUM_CLI_TESTS})
   add_test(NAME cli.${name}
            COMMAND bash ${script} $<TARGET_FILE:illum> ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/test-tmp/cli-${name})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
+  if(name STREQUAL "viewer")
+    set_tests_properties(cli.${name} PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
+  else()
+    set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
+  endif()
 endforeach()
