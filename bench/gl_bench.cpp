@@ -168,7 +168,7 @@ struct MinimalMesh {
 GLint loc(GLuint p, const char* n) { return glGetUniformLocation(p, n); }
 
 // Uniforms that hold for the whole frame, set once.
-void setFrameUniforms(GLuint p, const Scene& s, const glm::mat4& clipFromWorld) {
+void setFrameUniforms(GLuint p, const Scene& s, const glm::mat4& clipFromWorld, bool perVertex) {
   glUseProgram(p);
   const Camera& c = s.camera;
   glUniformMatrix4fv(loc(p, "uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
@@ -196,7 +196,7 @@ void setFrameUniforms(GLuint p, const Scene& s, const glm::mat4& clipFromWorld) 
     glUniform3fv(loc(p, "uLightDiffuse"), n, glm::value_ptr(ld[0]));
     glUniform3fv(loc(p, "uLightSpecular"), n, glm::value_ptr(ls[0]));
   }
-  glUniform1i(loc(p, "uPerVertex"), 0);
+  glUniform1i(loc(p, "uPerVertex"), perVertex ? 1 : 0);
 }
 
 // One object's uniform values, with their locations looked up beforehand.
@@ -237,28 +237,71 @@ struct ObjectUniforms {
   }
 };
 
-// The same frame as Renderer::draw for meshes and exact spheres (per pixel, no overlays),
-// with nothing but the GL calls a frame needs.
+// A fragment stage for Gouraud shading alone: not the renderer's (whose mesh_frag.glsl
+// chooses per-vertex or per-pixel with a uniform branch), a diagnostic of what the branch
+// costs on a SIMD software rasteriser.
+const char* const kPassThroughFrag = R"(in vec3 vColor;
+out vec4 fragColor;
+void main() { fragColor = vec4(illum_clamp_color(vColor), 1.0); }
+)";
+
+// A vertex stage for per-pixel shading alone: mesh_vert.glsl without its per-vertex branch
+// (the same transforms, vColor left 0), the other half of the same diagnostic.
+const char* const kTransformOnlyVert = R"(layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+uniform mat4 uClipFromWorld;
+uniform mat4 uWorldFromObject;
+uniform mat3 uNormalFromObject;
+out vec3 vPosition;
+out vec3 vNormal;
+out vec3 vColor;
+void main() {
+  vec4 p = uWorldFromObject * vec4(aPosition, 1.0);
+  vPosition = p.xyz;
+  vNormal = normalize(uNormalFromObject * aNormal);
+  vColor = vec3(0.0);
+  gl_Position = uClipFromWorld * p;
+}
+)";
+
+enum class MinimalMode {
+  PerPixel,              // the renderer's programs, per pixel: meshes + sphere impostors
+  PerPixelTransformOnly, // the same with kTransformOnlyVert as the meshes' vertex stage
+  PerVertexPassThrough,  // mesh_vert per vertex + kPassThroughFrag; spheres tessellated (32)
+};
+
+// The same frame as Renderer::draw for meshes and exact spheres (no overlays), with nothing
+// but the GL calls a frame needs.
 class MinimalGl {
  public:
-  MinimalGl(const Scene& s, int w, int h) : width_(w), height_(h), bg_(s.background) {
+  MinimalGl(const Scene& s, int w, int h, MinimalMode mode = MinimalMode::PerPixel)
+      : width_(w), height_(h), bg_(s.background) {
     using namespace illum::gl;
-    meshProgram_ = buildProgram("mesh", assembleStage(embedded::mesh_vert, true),
-                                assembleStage(embedded::mesh_frag, true));
+    const bool pv = mode == MinimalMode::PerVertexPassThrough;
+    const bool tf = mode == MinimalMode::PerPixelTransformOnly;
+    meshProgram_ = buildProgram("mesh", assembleStage(tf ? kTransformOnlyVert : embedded::mesh_vert, true),
+                                assembleStage(pv ? kPassThroughFrag : embedded::mesh_frag, true));
     sphereProgram_ = buildProgram("sphere", assembleStage(embedded::sphere_vert, true),
                                   assembleStage(embedded::sphere_frag, true));
     const glm::mat4 clipFromWorld =
         s.camera.clipFromView(static_cast<float>(w) / static_cast<float>(h)) * s.camera.viewFromWorld();
-    setFrameUniforms(meshProgram_, s, clipFromWorld);
-    setFrameUniforms(sphereProgram_, s, clipFromWorld);
+    setFrameUniforms(meshProgram_, s, clipFromWorld, pv);
+    setFrameUniforms(sphereProgram_, s, clipFromWorld, false);
     cube_.upload(makeCube(2.0f, 1));
     for (const Object& o : s.objects) {
-      if (o.kind == Object::Kind::Mesh) {
-        Mesh m = o.mesh;
-        m.computeNormalsIfMissing();
-        meshes_.push_back(std::make_unique<MinimalMesh>());
-        meshes_.back()->upload(m);
-        glUseProgram(meshProgram_);
+      if (o.kind == Object::Kind::Mesh || pv) {
+        if (o.kind == Object::Kind::Mesh) {
+          Mesh m = o.mesh;
+          m.computeNormalsIfMissing();
+          meshes_.push_back(std::make_unique<MinimalMesh>());
+          meshes_.back()->upload(m);
+        } else {
+          if (!sphere_) {
+            sphere_ = std::make_unique<MinimalMesh>();
+            sphere_->upload(makeSphere(1.0f, 32));
+          }
+          meshes_.push_back(nullptr);  // drawn with sphere_
+        }
         meshUniforms_.emplace_back(meshProgram_, o);
       } else {
         glUseProgram(sphereProgram_);
@@ -286,8 +329,9 @@ class MinimalGl {
       glDisable(GL_CULL_FACE);
       for (std::size_t i = 0; i < meshes_.size(); ++i) {
         if (meshes_.size() > 1) meshUniforms_[i].set();
-        glBindVertexArray(meshes_[i]->vao);
-        glDrawElements(GL_TRIANGLES, meshes_[i]->count, GL_UNSIGNED_INT, nullptr);
+        const MinimalMesh& m = meshes_[i] ? *meshes_[i] : *sphere_;
+        glBindVertexArray(m.vao);
+        glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
       }
     }
     if (!sphereUniforms_.empty()) {
@@ -308,7 +352,8 @@ class MinimalGl {
   glm::vec3 bg_;
   GLuint meshProgram_ = 0, sphereProgram_ = 0;
   MinimalMesh cube_;
-  std::vector<std::unique_ptr<MinimalMesh>> meshes_;
+  std::unique_ptr<MinimalMesh> sphere_;
+  std::vector<std::unique_ptr<MinimalMesh>> meshes_;  // nullptr: a tessellated sphere
   std::vector<ObjectUniforms> meshUniforms_, sphereUniforms_;
 };
 
@@ -411,8 +456,8 @@ class ImmediateGl {
 struct Row {
   std::string scene;
   std::size_t triangles = 0, sphereTriangles = 0, spheres = 0;
-  Stats illum, minimal, illumPerVertex, immediate;
-  std::string check;
+  Stats illum, minimal, illumPerVertex, minimalPerVertex, minimalTransformOnly, immediate;
+  std::string check, checkPerVertex, checkTransformOnly;
   std::size_t coverIllum = 0, coverImmediate = 0;
 };
 
@@ -505,26 +550,41 @@ int main(int argc, char** argv) {
         illum::gl::Renderer renderer;
         renderer.setScene(b.scene);
         MinimalGl minimal(b.scene, opt.width, opt.height);
+        MinimalGl minimalPv(b.scene, opt.width, opt.height, MinimalMode::PerVertexPassThrough);
+        MinimalGl minimalTf(b.scene, opt.width, opt.height, MinimalMode::PerPixelTransformOnly);
         illum::gl::DrawOptions pp, pv;
         pp.width = pv.width = opt.width;
         pp.height = pv.height = opt.height;
         pv.shading = illum::gl::Shading::PerVertex;
         fb.bind();
-        const std::vector<Stats> st = measure({[&] { renderer.draw(b.scene, pp); }, [&] { minimal.frame(); },
-                                               [&] { renderer.draw(b.scene, pv); }},
-                                              opt);
+        const std::vector<Stats> st =
+            measure({[&] { renderer.draw(b.scene, pp); }, [&] { minimal.frame(); },
+                     [&] { renderer.draw(b.scene, pv); }, [&] { minimalPv.frame(); },
+                     [&] { minimalTf.frame(); }},
+                    opt);
         row.illum = st[0];
         row.minimal = st[1];
         row.illumPerVertex = st[2];
+        row.minimalPerVertex = st[3];
+        row.minimalTransformOnly = st[4];
         renderer.draw(b.scene, pp);
         const Image a = fb.read();
         minimal.frame();
-        const Image m = fb.read();
-        row.check = compareImages(a, m);
+        row.check = compareImages(a, fb.read());
+        minimalTf.frame();
+        row.checkTransformOnly = compareImages(a, fb.read());
         row.coverIllum = coverage(a, b.scene.background);
-        std::fprintf(stderr, "core   %-9s illum %8.2f ms  minimal %8.2f ms  illum per-vertex %8.2f ms  (%d frames) %s\n",
+        renderer.draw(b.scene, pv);
+        const Image apv = fb.read();
+        minimalPv.frame();
+        row.checkPerVertex = compareImages(apv, fb.read());
+        std::fprintf(stderr,
+                     "core   %-9s illum %8.2f ms  minimal %8.2f ms  illum per-vertex %8.2f ms  "
+                     "pass-through per-vertex %8.2f ms  transform-only per-pixel %8.2f ms (%d frames) "
+                     "%s; per-vertex %s; transform-only %s\n",
                      b.name.c_str(), row.illum.median, row.minimal.median, row.illumPerVertex.median,
-                     row.illum.frames, row.check.c_str());
+                     row.minimalPerVertex.median, row.minimalTransformOnly.median, row.illum.frames,
+                     row.check.c_str(), row.checkPerVertex.c_str(), row.checkTransformOnly.c_str());
       }
     }  // the core context is destroyed here (and its EGL display terminated)
 
@@ -562,30 +622,50 @@ int main(int argc, char** argv) {
               "interleaved frame by frame\n\n",
               opt.width, opt.height, opt.warmup);
   std::printf("| scene | triangles | illum median ms | minimal GL median ms | overhead | "
-              "immediate-mode median ms | immediate / illum | illum per-vertex median ms | "
-              "immediate / illum per-vertex | frames | illum = minimal |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+              "immediate-mode median ms | immediate / illum | frames (illum, minimal / immediate) | "
+              "illum frame = minimal frame |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|\n");
   bool allIdentical = true;
   for (const Row& r : rows) {
     const double overhead = 100.0 * (r.illum.median - r.minimal.median) / r.minimal.median;
     std::string tri = std::to_string(r.triangles);
     if (r.spheres)
-      tri = std::to_string(r.spheres) + " spheres: " + std::to_string(12 * r.spheres) +
-            " (impostor boxes) / " + std::to_string(r.sphereTriangles * r.spheres) + " (tessellated)";
-    std::printf("| %s | %s | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %.2f | %.2f | %d / %d | %s |\n",
-                r.scene.c_str(), tri.c_str(), r.illum.median, r.minimal.median, overhead,
-                r.immediate.median, r.immediate.median / r.illum.median, r.illumPerVertex.median,
-                r.immediate.median / r.illumPerVertex.median, r.illum.frames, r.immediate.frames,
-                r.check.c_str());
+      tri = std::to_string(r.spheres) + " exact spheres (illum, minimal: " + std::to_string(12 * r.spheres) +
+            " impostor-box triangles; immediate: " + std::to_string(r.sphereTriangles * r.spheres) + ")";
+    std::printf("| %s | %s | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %d / %d | %s |\n", r.scene.c_str(),
+                tri.c_str(), r.illum.median, r.minimal.median, overhead, r.immediate.median,
+                r.immediate.median / r.illum.median, r.illum.frames, r.immediate.frames, r.check.c_str());
     allIdentical = allIdentical && r.check == "identical";
   }
-  std::printf("\nmin ms (illum / minimal / immediate / illum per-vertex):");
+  std::printf("\nPer-vertex (Gouraud) shading, the like-for-like opponent of fixed-function immediate mode "
+              "(exact spheres tessellated at 32, as immediate mode draws them):\n\n");
+  std::printf("| scene | illum per-vertex median ms | immediate / illum per-vertex | "
+              "minimal per-vertex, pass-through fragment shader, median ms | "
+              "illum per-vertex / pass-through | images |\n");
+  std::printf("|---|---:|---:|---:|---:|---|\n");
+  for (const Row& r : rows) {
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(), r.illumPerVertex.median,
+                r.immediate.median / r.illumPerVertex.median, r.minimalPerVertex.median,
+                r.illumPerVertex.median / r.minimalPerVertex.median, r.checkPerVertex.c_str());
+    allIdentical = allIdentical && r.checkPerVertex == "identical";
+  }
+  std::printf("\nPer pixel, the meshes' vertex stage without its per-vertex branch (diagnostic):\n\n");
+  std::printf("| scene | illum median ms | minimal, transform-only vertex shader, median ms | "
+              "illum / transform-only | images |\n");
+  std::printf("|---|---:|---:|---:|---|\n");
+  for (const Row& r : rows) {
+    std::printf("| %s | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(), r.illum.median,
+                r.minimalTransformOnly.median, r.illum.median / r.minimalTransformOnly.median,
+                r.checkTransformOnly.c_str());
+    allIdentical = allIdentical && r.checkTransformOnly == "identical";
+  }
+  std::printf("\nmin ms (illum / minimal / immediate / illum per-vertex / pass-through per-vertex):");
   for (const Row& r : rows)
-    std::printf("  %s %.2f / %.2f / %.2f / %.2f", r.scene.c_str(), r.illum.min, r.minimal.min, r.immediate.min,
-                r.illumPerVertex.min);
+    std::printf("  %s %.2f / %.2f / %.2f / %.2f / %.2f", r.scene.c_str(), r.illum.min, r.minimal.min,
+                r.immediate.min, r.illumPerVertex.min, r.minimalPerVertex.min);
   std::printf("\ncovered pixels (illum / immediate):");
   for (const Row& r : rows) std::printf("  %s %zu / %zu", r.scene.c_str(), r.coverIllum, r.coverImmediate);
-  std::printf("\nreadback check, illum frame vs minimal frame: %s\n",
+  std::printf("\nreadback check, illum frames vs minimal frames (per pixel and per vertex): %s\n",
               allIdentical ? "all identical" : "MISMATCH");
   return allIdentical ? 0 : 1;
 }

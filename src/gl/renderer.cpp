@@ -278,12 +278,6 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   if (frame.lights.size() > static_cast<std::size_t>(kMaxLights))
     throw InputError("the OpenGL renderer draws at most " + std::to_string(kMaxLights) +
                      " lights; the scene has " + std::to_string(frame.lights.size()));
-  if (r.gouraudResolution != o.sphereResolution &&
-      (o.shading == Shading::PerVertex || o.wireframe)) {
-    r.gouraudSphere.release();
-    r.gouraudSphere.upload(makeSphere(1.0f, o.sphereResolution));
-    r.gouraudResolution = o.sphereResolution;
-  }
   r.options = o;
   const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
   r.clipFromWorld = frame.camera.clipFromView(aspect) * frame.camera.viewFromWorld();
@@ -311,9 +305,21 @@ void Renderer::drawMesh(MeshHandle h, const Material& m, const glm::mat4& worldF
   mesh.draw();
 }
 
+void Renderer::setShading(Shading shading) {
+  Impl& r = *impl_;
+  r.options.shading = shading;
+  r.use(r.meshProgram);
+  glUniform1i(r.meshProgram.perVertex, shading == Shading::PerVertex ? 1 : 0);
+}
+
 void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
   Impl& r = *impl_;
   if (r.options.shading == Shading::PerVertex || r.options.wireframe) {
+    if (r.gouraudResolution != r.options.sphereResolution) {
+      r.gouraudSphere.release();
+      r.gouraudSphere.upload(makeSphere(1.0f, r.options.sphereResolution));
+      r.gouraudResolution = r.options.sphereResolution;
+    }
     // Gouraud needs vertices, and a wireframe needs edges: a tessellated stand-in.
     r.use(r.meshProgram);
     r.setObjectUniforms(r.meshProgram, m, worldFromObject);

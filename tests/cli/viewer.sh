@@ -28,29 +28,10 @@ export DISPLAY=:$disp
 "$illum" view "$scene" --width 320 --height 240 --frames 5 --screenshot view.png || { echo "FAIL: view --screenshot"; fail=1; }
 "$illum" render "$scene" --renderer gl --width 320 --height 240 -o gl.png -q
 "$illum" render "$scene" --width 320 --height 240 -o cpu.png -q
-python3 - view.png gl.png cpu.png <<'PY' || fail=1
-import struct, sys, zlib
-def png(path):
-    d = open(path, 'rb').read(); pos = 8; w = h = 0; idat = b''
-    while pos < len(d):
-        n, = struct.unpack('>I', d[pos:pos+4]); t = d[pos+4:pos+8]; c = d[pos+8:pos+8+n]
-        if t == b'IHDR': w, h = struct.unpack('>II', c[:8])
-        if t == b'IDAT': idat += c
-        pos += 12 + n
-    raw = zlib.decompress(idat); rows = []; prev = bytearray(w*3); i = 0
-    for y in range(h):
-        f = raw[i]; line = bytearray(raw[i+1:i+1+w*3]); i += 1 + w*3
-        for x in range(w*3):
-            a = line[x-3] if x >= 3 else 0; b = prev[x]; c = prev[x-3] if x >= 3 else 0
-            if f == 1: line[x] = (line[x] + a) & 255
-            elif f == 2: line[x] = (line[x] + b) & 255
-            elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p-a), abs(p-b), abs(p-c)
-                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(line); prev = line
-    return w, h, rows
-v, g, c = png(sys.argv[1]), png(sys.argv[2]), png(sys.argv[3])
+PYTHONPATH="$src/tests/cli" python3 - view.png gl.png cpu.png <<'PY' || fail=1
+import sys
+from png import read
+v, g, c = read(sys.argv[1]), read(sys.argv[2]), read(sys.argv[3])
 if (v[0], v[1]) != (320, 240): print("FAIL: screenshot size", v[:2]); sys.exit(1)
 if v[2] != g[2]: print("FAIL: screenshot differs from the headless GL render"); sys.exit(1)
 ok = sum(1 for y in range(240) for x in range(960) if abs(v[2][y][x] - c[2][y][x]) <= 3) / (240*960)

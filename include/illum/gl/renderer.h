@@ -70,6 +70,8 @@ class Renderer {
   void drawMesh(MeshHandle handle, const Material& m, const glm::mat4& worldFromObject);
   /// Draws an exact sphere: the unit sphere mapped by worldFromObject.
   void drawSphere(const Material& m, const glm::mat4& worldFromObject);
+  /// Switches per-pixel / per-vertex evaluation for the draws that follow in this frame.
+  void setShading(Shading shading);
   /// Ends the frame (restores the state overlays and UI expect).
   void endFrame();
   /// Draws unlit overlays with the scene's camera (after draw()).

@@ -6,5 +6,5 @@ int main() {
   illum::Material red({1, 0, 0}, /*ambi*/ 0.1f, /*diff*/ 0.5f, /*spec*/ 0.5f, /*shine*/ 0.8f);
   scene.objects.push_back(illum::Object::sphere({0, 0, 0}, 1.0f, red));
   illum::Image image = illum::render(scene, {/*width*/ 400, /*height*/ 300});
-  illum::writePng(illum::to8bit(image), "01_first_picture.png");
+  illum::writePng(illum::to8bit(image), "00_first_picture.png");
 }
