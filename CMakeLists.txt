@@ -28,7 +28,6 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 find_package(glm REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
@@ -48,7 +47,7 @@ target_include_directories(illum_core PUBLIC
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(illum_core
   PUBLIC glm::glm
-  PRIVATE embree TBB::tbb assimp::assimp nlohmann_json::nlohmann_json PkgConfig::STB ZLIB::ZLIB Threads::Threads)
+  PRIVATE embree TBB::tbb assimp::assimp PkgConfig::STB ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(illum_core PRIVATE
   ILLUM_FONT_DIR="/usr/share/fonts/truetype/dejavu")
 

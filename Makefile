@@ -7,10 +7,11 @@ BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 
 # Debian packages the project needs (build, tests, benchmarks, docs).
-PACKAGES = cmake make g++ pkg-config \
-  libglm-dev libembree-dev libtbb-dev libassimp-dev nlohmann-json3-dev libcli11-dev \
-  libstb-dev libgtest-dev libbenchmark-dev fonts-dejavu-core \
-  assimp-testmodels povray hyperfine
+PACKAGES = cmake make g++ pkg-config python3 \
+  libglm-dev libembree-dev libtbb-dev libassimp-dev libcli11-dev \
+  libstb-dev zlib1g-dev libgtest-dev libbenchmark-dev fonts-dejavu-core \
+  libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev \
+  xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine
 
 .PHONY: all deps build demo test asan bench clean
 

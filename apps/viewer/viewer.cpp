@@ -162,10 +162,11 @@ void buildOverlay(const ViewState& s, gl::Overlay& ov) {
     const glm::vec3 w = glm::normalize(L.position - p.position);
     const glm::vec3 wr = 2.0f * glm::dot(p.normal, w) * p.normal - w;
     const glm::vec3 toEye = glm::normalize(s.scene.camera.position - p.position);
-    addArrow(ov, p.position, p.normal, glm::vec3(0.2f, 1.0f, 0.2f));  // N
-    addArrow(ov, p.position, w, glm::vec3(1.0f, 1.0f, 0.2f));         // w
-    addArrow(ov, p.position, wr, glm::vec3(1.0f, 0.3f, 1.0f));        // w_r
-    addArrow(ov, p.position, toEye, glm::vec3(0.2f, 1.0f, 1.0f));     // −u
+    const float k = 0.12f * s.dist;  // unit vectors, drawn at a size readable from the camera
+    addArrow(ov, p.position, k * p.normal, glm::vec3(0.2f, 1.0f, 0.2f));  // N
+    addArrow(ov, p.position, k * w, glm::vec3(1.0f, 1.0f, 0.2f));         // w
+    addArrow(ov, p.position, k * wr, glm::vec3(1.0f, 0.3f, 1.0f));        // w_r
+    addArrow(ov, p.position, k * toEye, glm::vec3(0.2f, 1.0f, 1.0f));     // −u
     addLine(ov, p.position, L.position, glm::vec3(0.6f, 0.6f, 0.2f));
   }
 }
