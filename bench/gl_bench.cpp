@@ -48,7 +48,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Options {
   int width = 1280, height = 720;
-  double budget = 10.0;  // seconds of measured frames per case (after warm-up)
+  double budget = 10.0;  // seconds of measured frames per scene and 3 variants (after warm-up)
   int maxFrames = 30, minFrames = 5, warmup = 3;
   std::vector<std::string> scenes{"shine", "mesh100k", "mesh1m"};
 };
@@ -98,9 +98,16 @@ Stats summarize(std::vector<double> ms) {
   return s;
 }
 
-double timeFrame(const std::function<void()>& frame) {
+// One way of drawing a frame: `prepare` (untimed: makes its context current, binds its
+// framebuffer), then `frame`, timed up to the end of glFinish().
+struct Variant {
+  std::function<void()> prepare, frame;
+};
+
+double timeFrame(const Variant& v) {
+  v.prepare();
   const auto t0 = Clock::now();
-  frame();
+  v.frame();
   glFinish();
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -108,15 +115,15 @@ double timeFrame(const std::function<void()>& frame) {
 // Runs the variants interleaved (one frame of each per round, the order alternating from
 // round to round) so that a change of machine load affects them alike; the number of rounds
 // fits the time budget, between minFrames and maxFrames.
-std::vector<Stats> measure(const std::vector<std::function<void()>>& variants, const Options& o) {
+std::vector<Stats> measure(const std::vector<Variant>& variants, const Options& o) {
   const std::size_t k = variants.size();
   double round = 0;
   for (int w = 0; w < o.warmup; ++w) {
     round = 0;
     for (const auto& v : variants) round += timeFrame(v);
   }
-  const int rounds =
-      std::clamp(static_cast<int>(o.budget * 1000.0 / std::max(round, 1e-3)), o.minFrames, o.maxFrames);
+  const double budget = o.budget * 1000.0 * static_cast<double>(k) / 3.0;  // budget per 3 variants
+  const int rounds = std::clamp(static_cast<int>(budget / std::max(round, 1e-3)), o.minFrames, o.maxFrames);
   std::vector<std::vector<double>> ms(k);
   for (int r = 0; r < rounds; ++r)
     for (std::size_t j = 0; j < k; ++j) {
@@ -534,83 +541,93 @@ int main(int argc, char** argv) {
   std::string coreRenderer, coreVersion, compatVersion;
 
   try {
-    // Core profile: illum's renderer and the minimal program, interleaved frame by frame.
-    {
-      auto ctx = illum::gl::createHeadlessContext(illum::gl::Profile::Core);
-      coreRenderer = ctx->description();
-      coreVersion = glString(GL_VERSION);
-      illum::gl::Framebuffer fb(opt.width, opt.height);
-      for (std::size_t i = 0; i < scenes.size(); ++i) {
-        const BenchScene& b = scenes[i];
-        Row& row = rows[i];
-        row.scene = b.name;
-        row.triangles = b.triangles;
-        row.sphereTriangles = b.sphereTriangles;
-        for (const Object& o : b.scene.objects) row.spheres += o.kind == Object::Kind::Sphere;
-        illum::gl::Renderer renderer;
-        renderer.setScene(b.scene);
-        MinimalGl minimal(b.scene, opt.width, opt.height);
-        MinimalGl minimalPv(b.scene, opt.width, opt.height, MinimalMode::PerVertexPassThrough);
-        MinimalGl minimalTf(b.scene, opt.width, opt.height, MinimalMode::PerPixelTransformOnly);
-        illum::gl::DrawOptions pp, pv;
-        pp.width = pv.width = opt.width;
-        pp.height = pv.height = opt.height;
-        pv.shading = illum::gl::Shading::PerVertex;
-        fb.bind();
-        const std::vector<Stats> st =
-            measure({[&] { renderer.draw(b.scene, pp); }, [&] { minimal.frame(); },
-                     [&] { renderer.draw(b.scene, pv); }, [&] { minimalPv.frame(); },
-                     [&] { minimalTf.frame(); }},
-                    opt);
-        row.illum = st[0];
-        row.minimal = st[1];
-        row.illumPerVertex = st[2];
-        row.minimalPerVertex = st[3];
-        row.minimalTransformOnly = st[4];
-        renderer.draw(b.scene, pp);
-        const Image a = fb.read();
-        minimal.frame();
-        row.check = compareImages(a, fb.read());
-        minimalTf.frame();
-        row.checkTransformOnly = compareImages(a, fb.read());
-        row.coverIllum = coverage(a, b.scene.background);
-        renderer.draw(b.scene, pv);
-        const Image apv = fb.read();
-        minimalPv.frame();
-        row.checkPerVertex = compareImages(apv, fb.read());
-        std::fprintf(stderr,
-                     "core   %-9s illum %8.2f ms  minimal %8.2f ms  illum per-vertex %8.2f ms  "
-                     "pass-through per-vertex %8.2f ms  transform-only per-pixel %8.2f ms (%d frames) "
-                     "%s; per-vertex %s; transform-only %s\n",
-                     b.name.c_str(), row.illum.median, row.minimal.median, row.illumPerVertex.median,
-                     row.minimalPerVertex.median, row.minimalTransformOnly.median, row.illum.frames,
-                     row.check.c_str(), row.checkPerVertex.c_str(), row.checkTransformOnly.c_str());
-      }
-    }  // the core context is destroyed here (and its EGL display terminated)
+    // Two contexts side by side: core for illum and the minimal programs, compatibility for
+    // immediate mode; every variant is timed in the same rounds, switching contexts untimed.
+    auto core = illum::gl::createHeadlessContext(illum::gl::Profile::Core);
+    coreRenderer = core->description();
+    coreVersion = glString(GL_VERSION);
+    auto compat = illum::gl::createHeadlessContext(illum::gl::Profile::Compatibility);
+    compatVersion = glString(GL_VERSION);
+    auto compatFb = std::make_unique<illum::gl::Framebuffer>(opt.width, opt.height);
+    core->makeCurrent();
+    auto coreFb = std::make_unique<illum::gl::Framebuffer>(opt.width, opt.height);
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      const BenchScene& b = scenes[i];
+      Row& row = rows[i];
+      row.scene = b.name;
+      row.triangles = b.triangles;
+      row.sphereTriangles = b.sphereTriangles;
+      for (const Object& o : b.scene.objects) row.spheres += o.kind == Object::Kind::Sphere;
+      core->makeCurrent();
+      auto renderer = std::make_unique<illum::gl::Renderer>();
+      renderer->setScene(b.scene);
+      auto minimal = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height);
+      auto minimalPv = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerVertexPassThrough);
+      auto minimalTf = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerPixelTransformOnly);
+      compat->makeCurrent();
+      glPushAttrib(GL_ALL_ATTRIB_BITS);
+      ImmediateGl imm(b.scene, opt.width, opt.height);
+      illum::gl::DrawOptions pp, pv;
+      pp.width = pv.width = opt.width;
+      pp.height = pv.height = opt.height;
+      pv.shading = illum::gl::Shading::PerVertex;
+      const auto onCore = [&] { core->makeCurrent(); coreFb->bind(); };
+      const auto onCompat = [&] { compat->makeCurrent(); compatFb->bind(); };
+      const std::vector<Stats> st = measure({{onCore, [&] { renderer->draw(b.scene, pp); }},
+                                             {onCore, [&] { minimal->frame(); }},
+                                             {onCompat, [&] { imm.frame(); }},
+                                             {onCore, [&] { renderer->draw(b.scene, pv); }},
+                                             {onCore, [&] { minimalPv->frame(); }},
+                                             {onCore, [&] { minimalTf->frame(); }}},
+                                            opt);
+      row.illum = st[0];
+      row.minimal = st[1];
+      row.immediate = st[2];
+      row.illumPerVertex = st[3];
+      row.minimalPerVertex = st[4];
+      row.minimalTransformOnly = st[5];
 
-    // Compatibility profile: immediate mode.
-    {
-      auto ctx = illum::gl::createHeadlessContext(illum::gl::Profile::Compatibility);
-      compatVersion = glString(GL_VERSION);
-      illum::gl::Framebuffer fb(opt.width, opt.height);
-      for (std::size_t i = 0; i < scenes.size(); ++i) {
-        const BenchScene& b = scenes[i];
-        Row& row = rows[i];
-        glPushAttrib(GL_ALL_ATTRIB_BITS);
-        {
-          ImmediateGl imm(b.scene, opt.width, opt.height);
-          fb.bind();
-          row.immediate = measure({[&] { imm.frame(); }}, opt)[0];
-          imm.frame();
-          row.coverImmediate = coverage(fb.read(), b.scene.background);
-        }
-        glPopAttrib();
-        const GLenum err = glGetError();
-        if (err != GL_NO_ERROR) std::fprintf(stderr, "gl_bench: GL error 0x%x in immediate mode\n", err);
-        std::fprintf(stderr, "compat %-9s immediate %8.2f ms (%d frames)\n", b.name.c_str(),
-                     row.immediate.median, row.immediate.frames);
-      }
+      // Light checks: the same pixels from illum and the minimal programs; immediate mode
+      // covers about the same pixels (another model, Gouraud, tessellated spheres).
+      onCompat();
+      imm.frame();
+      row.coverImmediate = coverage(compatFb->read(), b.scene.background);
+      glPopAttrib();
+      const GLenum err = glGetError();
+      if (err != GL_NO_ERROR) std::fprintf(stderr, "gl_bench: GL error 0x%x in immediate mode\n", err);
+      onCore();
+      renderer->draw(b.scene, pp);
+      const Image a = coreFb->read();
+      minimal->frame();
+      row.check = compareImages(a, coreFb->read());
+      minimalTf->frame();
+      row.checkTransformOnly = compareImages(a, coreFb->read());
+      row.coverIllum = coverage(a, b.scene.background);
+      renderer->draw(b.scene, pv);
+      const Image apv = coreFb->read();
+      minimalPv->frame();
+      row.checkPerVertex = compareImages(apv, coreFb->read());
+      if (glGetError() != GL_NO_ERROR) std::fprintf(stderr, "gl_bench: GL error in the core context\n");
+      renderer.reset();
+      minimal.reset();
+      minimalPv.reset();
+      minimalTf.reset();
+      std::fprintf(stderr,
+                   "%-9s illum %.2f  minimal %.2f  immediate %.2f  illum per-vertex %.2f  "
+                   "pass-through per-vertex %.2f  transform-only per-pixel %.2f ms (%d frames) "
+                   "%s; per-vertex %s; transform-only %s\n",
+                   b.name.c_str(), row.illum.median, row.minimal.median, row.immediate.median,
+                   row.illumPerVertex.median, row.minimalPerVertex.median, row.minimalTransformOnly.median,
+                   row.illum.frames, row.check.c_str(), row.checkPerVertex.c_str(),
+                   row.checkTransformOnly.c_str());
     }
+    core->makeCurrent();
+    coreFb.reset();
+    compat->makeCurrent();
+    compatFb.reset();
+    // Both contexts share one EGL display, which the first destructor terminates.
+    compat.reset();
+    core.reset();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gl_bench: %s\n", e.what());
     return 1;
@@ -618,11 +635,11 @@ int main(int argc, char** argv) {
 
   std::printf("GL_RENDERER: %s\n", coreRenderer.c_str());
   std::printf("core context: %s; compatibility context: %s\n", coreVersion.c_str(), compatVersion.c_str());
-  std::printf("%dx%d, each frame ends with glFinish(); medians after %d warm-up frames, illum and minimal "
-              "interleaved frame by frame\n\n",
+  std::printf("%dx%d, each frame ends with glFinish(); medians after %d warm-up frames; all variants "
+              "interleaved frame by frame (untimed context switches)\n\n",
               opt.width, opt.height, opt.warmup);
   std::printf("| scene | triangles | illum median ms | minimal GL median ms | overhead | "
-              "immediate-mode median ms | immediate / illum | frames (illum, minimal / immediate) | "
+              "immediate-mode median ms | immediate / illum | frames | "
               "illum frame = minimal frame |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|\n");
   bool allIdentical = true;
@@ -632,9 +649,9 @@ int main(int argc, char** argv) {
     if (r.spheres)
       tri = std::to_string(r.spheres) + " exact spheres (illum, minimal: " + std::to_string(12 * r.spheres) +
             " impostor-box triangles; immediate: " + std::to_string(r.sphereTriangles * r.spheres) + ")";
-    std::printf("| %s | %s | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %d / %d | %s |\n", r.scene.c_str(),
+    std::printf("| %s | %s | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %d | %s |\n", r.scene.c_str(),
                 tri.c_str(), r.illum.median, r.minimal.median, overhead, r.immediate.median,
-                r.immediate.median / r.illum.median, r.illum.frames, r.immediate.frames, r.check.c_str());
+                r.immediate.median / r.illum.median, r.illum.frames, r.check.c_str());
     allIdentical = allIdentical && r.check == "identical";
   }
   std::printf("\nPer-vertex (Gouraud) shading, the like-for-like opponent of fixed-function immediate mode "

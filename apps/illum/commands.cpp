@@ -34,6 +34,8 @@ RenderOptions renderOptions(const ImageArgs& a) {
   if (!a.model.empty()) o.model = parseModel(a.model);
   o.components = parseComponents(a.components);
   o.progress = !a.quiet;
+  if (a.spp < 0 || a.spp > 65536) throw InputError("--spp must be in [1, 65536], got " + std::to_string(a.spp));
+  if (a.spp > 0) o.samples = a.spp;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   o.cancelled = [] { return gInterrupted.load(std::memory_order_relaxed); };

@@ -21,6 +21,7 @@ struct ImageArgs {
   bool quiet = false;
   std::string renderer = "cpu";  ///< cpu (alias rt) or gl
   std::string shading = "per-pixel";  ///< gl only: per-pixel or per-vertex
+  int spp = 0;                        ///< samples per pixel; 0: the scene's
 };
 
 int render(const std::string& scenePath, const ImageArgs& args);

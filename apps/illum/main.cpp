@@ -43,6 +43,9 @@ int main(int argc, char** argv) {
   render->add_option("--renderer", renderArgs.renderer,
                      "cpu (ray casting, the reference; default) or gl (OpenGL 3.3, headless "
                      "through EGL: a GPU or Mesa's llvmpipe)");
+  render->add_option("--spp", renderArgs.spp,
+                     "samples per pixel, stratified and jittered, deterministic for a given "
+                     "raytrace.seed (default: the scene's raytrace.samples, 1: pixel centres)");
   render->add_option("--shading", renderArgs.shading,
                      "with --renderer gl: per-pixel (default) or per-vertex (Gouraud, as "
                      "fixed-function OpenGL and libg3x)");

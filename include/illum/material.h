@@ -18,6 +18,7 @@ struct Material {
   float reflection = 0.0f;    ///< kr, mirror weight for the ray tracer (default 0)
   float transparency = 0.0f;  ///< kt, refraction weight for the ray tracer (default 0)
   float ior = 1.0f;           ///< index of refraction (default 1)
+  bool fresnel = false;       ///< Schlick-weight kr and kt by the angle (default off)
 
   Material() = default;
   /// libg3x-style constructor, as g3x_Material(col, ambi, diff, spec, shine, alpha).

@@ -38,5 +38,10 @@ struct ShadingContext {
 glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
                      glm::vec3 eye, const std::vector<PointLight>& lights,
                      const bool* lightVisible = nullptr);
+/// The same with a visible fraction in [0,1] per light (soft shadows): light i's diffuse and
+/// specular terms are multiplied by visibility[i]; its ambient term stays.
+glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
+                     glm::vec3 eye, const std::vector<PointLight>& lights,
+                     const float* visibility);
 
 }  // namespace illum

@@ -1,6 +1,8 @@
 #pragma once
 // The CPU reference renderer: one ray per pixel centre through Embree 3, exact spheres and
-// smooth-shaded meshes, shaded with the scene's model. Tiles are spread over all cores.
+// smooth-shaded meshes, shaded with the scene's model; with the scene's "raytrace" settings
+// and materials, a Whitted ray tracer (shadows, mirrors, refraction, supersampling). Tiles
+// are spread over all cores.
 
 #include <functional>
 #include <optional>
@@ -16,6 +18,7 @@ struct RenderOptions {
   int height = 600;                  ///< image height in pixels (default 600)
   std::optional<Model> model;        ///< overrides the scene's model when set
   int components = AllComponents;    ///< component mask (default all three)
+  std::optional<int> samples;        ///< samples per pixel; overrides raytrace.samples when set
   bool progress = false;             ///< progress bar on stderr (a terminal only; default off)
   /// Polled by workers; when it returns true rendering stops and throws Interrupted.
   std::function<bool()> cancelled;

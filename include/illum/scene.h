@@ -37,6 +37,7 @@ struct RaytraceSettings {
   bool shadows = false;  ///< shadow rays towards each light (default off)
   int depth = 5;         ///< recursion depth for mirrors and refraction (default 5)
   int samples = 1;       ///< samples per pixel (default 1: one ray through each pixel centre)
+  unsigned seed = 0;     ///< seed of the sample positions (default 0; same seed, same image)
 };
 
 /// A whole scene. Defaults are SPEC §4's: default camera, one white light at (5,5,5),

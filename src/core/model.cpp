@@ -48,6 +48,32 @@ int parseComponents(const std::string& list) {
 
 glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
                      glm::vec3 eye, const std::vector<PointLight>& lights,
+                     const float* visibility) {
+  const int model = static_cast<int>(ctx.model);
+  const glm::vec3 v = glsl::illum_view_vector(model, glm::normalize(eye - P), ctx.infiniteViewer);
+  glm::vec3 c(0.0f);
+  if (ctx.components & Ambient) c += glsl::illum_ambient(model, m.color, m.ambi, ctx.sceneAmbient);
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const PointLight& L = lights[i];
+    const glm::vec3 toLight = L.position - P;
+    const float d = glm::length(toLight);
+    if (d <= 0.0f) continue;
+    const glm::vec3 w = toLight / d;
+    // The light's own ambient (opengl model) is never shadowed; diffuse and specular are
+    // scaled by the visible part of the light.
+    c += glsl::illum_light_contribution(model, ctx.components & Ambient, N, w, v, m.color, m.ambi,
+                                        m.diff, m.spec, m.shine, L.ambient, L.diffuse, L.specular);
+    const float vis = visibility ? visibility[i] : 1.0f;
+    if (vis > 0.0f)
+      c += vis * glsl::illum_light_contribution(model, ctx.components & (Diffuse | Specular), N, w,
+                                                v, m.color, m.ambi, m.diff, m.spec, m.shine,
+                                                L.ambient, L.diffuse, L.specular);
+  }
+  return c;
+}
+
+glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
+                     glm::vec3 eye, const std::vector<PointLight>& lights,
                      const bool* lightVisible) {
   const int model = static_cast<int>(ctx.model);
   const glm::vec3 v = glsl::illum_view_vector(model, glm::normalize(eye - P), ctx.infiniteViewer);

@@ -291,7 +291,8 @@ class SceneReader {
     std::vector<PointLight> out;
     for (std::size_t i = 0; i < v.items().size(); ++i) {
       const Value& l = expectObject(v.items()[i], "lights[" + std::to_string(i) + "]");
-      checkKeys(l, {"position", "ambient", "diffuse", "specular", "intensity"}, "a light");
+      checkKeys(l, {"position", "ambient", "diffuse", "specular", "intensity", "radius", "samples"},
+                "a light");
       PointLight light;
       if (const Value* x = l.find("position")) light.position = vec3(*x, "position");
       if (const Value* x = l.find("ambient")) light.ambient = nonNegativeVec3(*x, "ambient");
@@ -303,6 +304,8 @@ class SceneReader {
         light.diffuse *= k;
         light.specular *= k;
       }
+      if (const Value* x = l.find("radius")) light.radius = nonNegative(*x, "radius");
+      if (const Value* x = l.find("samples")) light.samples = integer(*x, "samples", 1, kMaxSamples);
       out.push_back(light);
     }
     return out;
@@ -355,11 +358,12 @@ class SceneReader {
 
   RaytraceSettings raytrace(const Value& v) const {
     expectObject(v, "raytrace");
-    checkKeys(v, {"shadows", "depth", "samples"}, "\"raytrace\"");
+    checkKeys(v, {"shadows", "depth", "samples", "seed"}, "\"raytrace\"");
     RaytraceSettings r;
     if (const Value* x = v.find("shadows")) r.shadows = boolean(*x, "shadows");
     if (const Value* x = v.find("depth")) r.depth = integer(*x, "depth", 0, kMaxDepth);
     if (const Value* x = v.find("samples")) r.samples = integer(*x, "samples", 1, kMaxSamples);
+    if (const Value* x = v.find("seed")) r.seed = static_cast<unsigned>(integer(*x, "seed", 0, 2147483647));
     return r;
   }
 
@@ -368,7 +372,8 @@ class SceneReader {
   Material material(const Value& v) const {
     expectObject(v, "material");
     checkKeys(
-        v, {"color", "ambi", "diff", "spec", "shine", "alpha", "reflection", "transparency", "ior"},
+        v, {"color", "ambi", "diff", "spec", "shine", "alpha", "reflection", "transparency", "ior",
+            "fresnel"},
         "\"material\"");
     Material m;
     if (const Value* x = v.find("color")) m.color = color(*x, "color");
@@ -382,6 +387,7 @@ class SceneReader {
     if (const Value* x = v.find("transparency"))
       m.transparency = numberIn(*x, "transparency", 0.0f, 1.0f);
     if (const Value* x = v.find("ior")) m.ior = positive(*x, "ior");
+    if (const Value* x = v.find("fresnel")) m.fresnel = boolean(*x, "fresnel");
     return m;
   }
 

@@ -96,6 +96,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
     if (obj.kind == Object::Kind::Sphere) {
       SphereGeom s;
       const glm::dmat4 Md(M);
+      s.worldFromObject = Md;
       s.objectFromWorld = glm::inverse(Md);
       s.normalFromObject = glm::transpose(glm::inverse(glm::dmat3(Md)));
       // Bounds of an ellipsoid: centre ± the norm of each row of the 3x3 block.
@@ -214,9 +215,16 @@ SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
   if (rh.hit.geomID == sphereGeomID_) {
     const SphereGeom& s = spheres_[rh.hit.primID];
     h.object = s.object;
-    h.position = glm::vec3(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z) +
-                 rh.ray.tfar * glm::vec3(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+    // The hit point projected back onto the surface (in double precision, object space), so
+    // that its error is that of its own coordinates, not of the ray's origin and length:
+    // secondary rays then need only a tiny offset to leave the surface.
+    const glm::dvec3 o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z);
+    const glm::dvec3 d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+    const glm::dvec3 po = glm::dvec3(s.objectFromWorld * glm::dvec4(o + static_cast<double>(rh.ray.tfar) * d, 1.0));
+    const double lo = glm::length(po);
+    h.position = glm::vec3(s.worldFromObject * glm::dvec4(lo > 0.0 ? po / lo : po, 1.0));
     h.normal = glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+    h.geometricNormal = h.normal;
     return h;
   }
   const MeshGeom& g = meshes_[meshOfGeom_[rh.hit.geomID]];
@@ -227,9 +235,12 @@ SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
   // normalisation: what OpenGL's perspective-correct varyings + normalize() give.
   h.position = w * g.positions[tri.x] + u * g.positions[tri.y] + v * g.positions[tri.z];
   const glm::vec3 n = w * g.normals[tri.x] + u * g.normals[tri.y] + v * g.normals[tri.z];
+  // The triangle's own normal, counter-clockwise = outward: (p1 − p0) × (p2 − p0).
+  const glm::vec3 ng = glm::cross(g.positions[tri.y] - g.positions[tri.x], g.positions[tri.z] - g.positions[tri.x]);
+  const float lg = glm::length(ng);
+  h.geometricNormal = lg > 0.0f ? ng / lg : glm::vec3(0.0f, 0.0f, 1.0f);
   const float len = glm::length(n);
-  h.normal = len > 0.0f ? n / len
-                        : glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+  h.normal = len > 0.0f ? n / len : h.geometricNormal;
   return h;
 }
 
@@ -268,6 +279,22 @@ void EmbreeScene::intersect8(const Ray* rays, const float* tnear, const float* t
     one.hit.geomID = rh.hit.geomID[k];
     hits[k] = surface(one);
   }
+}
+
+bool EmbreeScene::occluded(const Ray& ray, float tnear, float tfar) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay r;
+  r.org_x = ray.origin.x; r.org_y = ray.origin.y; r.org_z = ray.origin.z;
+  r.dir_x = ray.direction.x; r.dir_y = ray.direction.y; r.dir_z = ray.direction.z;
+  r.tnear = tnear;
+  r.tfar = tfar;
+  r.time = 0.0f;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+  rtcOccluded1(scene_, &ctx, &r);
+  return r.tfar < 0.0f;  // Embree sets tfar to -inf on an occlusion
 }
 
 bool EmbreeScene::intersect(const Ray& ray, float tnear, float tfar, SurfaceHit& hit) const {

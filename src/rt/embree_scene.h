@@ -17,6 +17,7 @@ namespace illum::rt {
 
 /// One exact sphere: the unit sphere mapped by worldFromObject.
 struct SphereGeom {
+  glm::dmat4 worldFromObject;
   glm::dmat4 objectFromWorld;
   glm::dmat3 normalFromObject;  ///< inverse transpose of worldFromObject's 3x3 block
   glm::vec3 boundsLo, boundsHi;
@@ -35,6 +36,7 @@ struct MeshGeom {
 struct SurfaceHit {
   glm::vec3 position;
   glm::vec3 normal;   ///< unit, interpolated (meshes) or exact (spheres); not yet flipped
+  glm::vec3 geometricNormal;  ///< unit normal of the surface itself (triangle, or sphere's)
   unsigned object;
   float t;
 };
@@ -50,6 +52,8 @@ class EmbreeScene {
   RTCScene handle() const { return scene_; }
   /// Nearest hit of the ray with t in [tnear, tfar]; false if none.
   bool intersect(const Ray& ray, float tnear, float tfar, SurfaceHit& hit) const;
+  /// Whether anything lies along the ray with t in [tnear, tfar] (shadow rays).
+  bool occluded(const Ray& ray, float tnear, float tfar) const;
   /// Shading point of a filled-in Embree hit.
   SurfaceHit surface(const RTCRayHit& rh) const;
   /// Nearest hits of up to 8 coherent rays at once (Embree's packet traversal); rays with
