@@ -20,6 +20,7 @@ struct RefSphere {
   double r;
   V col;
   double ambi, diff, spec, shine;
+  double kr = 0.0;  // mirror weight (Whitted)
 };
 struct RefLight {
   V pos, La, Ld, Ls;
@@ -31,10 +32,37 @@ struct RefScene {
   std::vector<RefSphere> spheres;
   V background;
   bool opengl;
+  bool shadows = false;
+  int depth = 5;
 };
 
-// SPEC §2 / §3 at one point, in double precision.
-V shade(const RefScene& s, const RefSphere& o, V P, V N, V d) {
+// Nearest sphere hit along o + t·d with t > tmin (and depth bounds when `clip`).
+const RefSphere* nearest(const RefScene& s, V o, V d, double tmin, double& best, bool clip = false) {
+  const V fwd = glm::normalize(s.target - s.eye);
+  best = 1e300;
+  const RefSphere* hit = nullptr;
+  for (const RefSphere& q : s.spheres) {
+    const V oc = o - q.c;
+    const double b = glm::dot(oc, d), c = glm::dot(oc, oc) - q.r * q.r;
+    const double disc = b * b - c;
+    if (disc < 0) continue;
+    for (double t : {-b - std::sqrt(disc), -b + std::sqrt(disc)}) {
+      if (t <= tmin || t >= best) continue;
+      if (clip) {
+        const double depth = t * glm::dot(d, fwd);
+        if (depth < s.near || depth > s.far) continue;
+      }
+      best = t;
+      hit = &q;
+      break;
+    }
+  }
+  return hit;
+}
+
+// SPEC §2 / §3 at one point, in double precision; with shadows, a light hidden by a sphere
+// adds nothing but its ambient; Whitted's mirror term on top.
+V shade(const RefScene& s, const RefSphere& o, V P, V N, V d, int depth = 0) {
   if (glm::dot(N, d) > 0) N = -N;
   const V toEye = -d;
   const V fwd = glm::normalize(s.target - s.eye);
@@ -44,6 +72,10 @@ V shade(const RefScene& s, const RefSphere& o, V P, V N, V d) {
     const double nw = glm::dot(N, w);
     if (s.opengl) c += L.La * o.ambi * o.col;
     if (nw <= 0) continue;
+    if (s.shadows) {
+      double t = 0;
+      if (nearest(s, P, w, 1e-9, t) && t < glm::length(L.pos - P)) continue;
+    }
     c += o.diff * nw * o.col * L.Ld;
     if (s.opengl) {
       const V H = glm::normalize(w - fwd);  // infinite viewer: V = -forward
@@ -54,6 +86,17 @@ V shade(const RefScene& s, const RefSphere& o, V P, V N, V d) {
       const double rv = glm::dot(toEye, wr);
       if (rv > 0) c += o.spec * o.shine * std::pow(rv, 1.0 / (1.0 - o.shine)) * L.Ls;
     }
+  }
+  if (o.kr > 0 && depth < s.depth) {
+    const V r = d - 2.0 * glm::dot(d, N) * N;
+    double t = 0;
+    const RefSphere* q = nearest(s, P, r, 1e-9, t);
+    V seen = s.background;
+    if (q) {
+      const V Q = P + t * r;
+      seen = shade(s, *q, Q, glm::normalize(Q - q->c), r, depth + 1);
+    }
+    c += o.kr * seen;
   }
   return c;
 }
@@ -70,20 +113,7 @@ std::vector<std::uint8_t> reference(const RefScene& s, int W, int H) {
       const double y = (1.0 - 2.0 * (j + 0.5) / H) * th;
       const V d = glm::normalize(f + x * r + y * u);
       double best = 1e300;
-      const RefSphere* hit = nullptr;
-      for (const RefSphere& o : s.spheres) {
-        const V oc = s.eye - o.c;
-        const double b = glm::dot(oc, d), c = glm::dot(oc, oc) - o.r * o.r;
-        const double disc = b * b - c;
-        if (disc < 0) continue;
-        for (double t : {-b - std::sqrt(disc), -b + std::sqrt(disc)}) {
-          const double depth = t * glm::dot(d, f);
-          if (depth < s.near || depth > s.far || t >= best) continue;
-          best = t;
-          hit = &o;
-          break;
-        }
-      }
+      const RefSphere* hit = nearest(s, s.eye, d, 0.0, best, true);
       V c = s.background;
       if (hit) {
         const V P = s.eye + best * d;
@@ -105,6 +135,8 @@ std::string toJson(const RefScene& s) {
                   ", \"fovy\": " + std::to_string(s.fovy) + ", \"near\": " + std::to_string(s.near) +
                   ", \"far\": " + std::to_string(s.far) + "},\n\"model\": \"" +
                   (s.opengl ? "opengl" : "course") + "\", \"background\": " + vec(s.background) +
+                  ", \"raytrace\": {\"shadows\": " + (s.shadows ? "true" : "false") +
+                  ", \"depth\": " + std::to_string(s.depth) + "}" +
                   ",\n\"lights\": [";
   for (std::size_t i = 0; i < s.lights.size(); ++i)
     j += std::string(i ? "," : "") + "{\"position\": " + vec(s.lights[i].pos) + ", \"ambient\": " +
@@ -117,7 +149,7 @@ std::string toJson(const RefScene& s) {
          ", \"radius\": " + std::to_string(o.r) + ", \"material\": {\"color\": " + vec(o.col) +
          ", \"ambi\": " + std::to_string(o.ambi) + ", \"diff\": " + std::to_string(o.diff) +
          ", \"spec\": " + std::to_string(o.spec) + ", \"shine\": " + std::to_string(o.shine) +
-         ", \"alpha\": 0}}";
+         ", \"reflection\": " + std::to_string(o.kr) + ", \"alpha\": 0}}";
   }
   return j + "]}";
 }
@@ -174,4 +206,26 @@ TEST(Reference, CameraInsideTheNearPlaneAndFarClip) {
              {{V(0), 1, V(0.9, 0.9, 0.2), 0.1, 0.6, 0.5, 0.5}, {V(0, 4, 0), 1.5, V(0.3, 0.9, 0.3), 0.1, 0.6, 0.5, 0.5}},
              V(0, 0, 0.3), false};
   expectAgreement(s, 240, 180);
+}
+
+TEST(Reference, ShadowsAndMirrorReflectionsDepth5) {
+  // Spheres on a huge "ground" sphere, a mirror ball, two lights: hard shadows and mirror
+  // reflections to depth 5 (SPEC §8's keys), against the double-precision Whitted above.
+  RefScene s{V(7, 5, 3.5), V(0, 0, 0.6), 40, 1, 100,
+             {{V(4, 6, 8), V(1), V(1), V(1)}, {V(-5, 2, 6), V(0.3), V(0.4, 0.4, 0.5), V(0.5)}},
+             {}, V(0.2, 0.3, 0.5), false, true, 5};
+  s.spheres.push_back({V(0, 0, -1000), 1000, V(0.8, 0.8, 0.75), 0.15, 0.7, 0.0, 0.2, 0.2});
+  s.spheres.push_back({V(0, 0, 1), 1, V(0.9), 0.0, 0.1, 0.6, 0.95, 0.8});
+  s.spheres.push_back({V(1.2, 2.2, 0.6), 0.6, V(0.9, 0.15, 0.1), 0.1, 0.7, 0.5, 0.8, 0.0});
+  s.spheres.push_back({V(-1.5, 1.8, 0.5), 0.5, V(0.1, 0.3, 0.9), 0.1, 0.7, 0.5, 0.8, 0.3});
+  s.spheres.push_back({V(2.4, -0.6, 0.7), 0.7, V(0.2, 0.9, 0.3), 0.1, 0.6, 0.4, 0.7, 0.5});
+  expectAgreement(s, 400, 300);
+}
+
+TEST(Reference, ShadowsWithTheOpenGlModelAndDepth1) {
+  RefScene s{V(5, -4, 4), V(0, 0, 0.5), 45, 1, 100, {{V(2, -3, 7), V(1), V(1), V(1)}},
+             {}, V(0.05), true, true, 1};
+  s.spheres.push_back({V(0, 0, -500), 500, V(0.7, 0.7, 0.6), 0.2, 0.7, 0.2, 0.3, 0.5});
+  s.spheres.push_back({V(0, 0, 1), 1, V(0.9, 0.5, 0.2), 0.1, 0.6, 0.5, 0.6, 0.4});
+  expectAgreement(s, 320, 240);
 }
