@@ -82,7 +82,17 @@ int render(const std::string& scenePath, const ImageArgs& args) {
     const gl::Shading shading = gl::parseShading(args.shading);
     if (!gl && shading != gl::Shading::PerPixel)
       throw InputError("--shading per-vertex needs --renderer gl (the CPU renderer shades per pixel)");
+    if (gl && o.samples && *o.samples > 1)
+      throw InputError("--spp needs the CPU renderer (the OpenGL renderer draws one sample per pixel)");
     const Scene scene = loadScene(scenePath);
+    if (gl && !args.quiet) {
+      bool traced = scene.raytrace.shadows;
+      for (const Object& obj : scene.objects)
+        traced = traced || obj.material.reflection > 0.0f || obj.material.transparency > 0.0f;
+      if (traced)
+        std::fprintf(stderr, "illum: note: the OpenGL renderer draws the local model only; "
+                             "shadows, mirrors and refraction need the CPU renderer\n");
+    }
     save(gl ? gl::renderGl(scene, o, shading) : illum::render(scene, o), args);
   });
 }

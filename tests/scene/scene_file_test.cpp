@@ -660,3 +660,25 @@ TEST(SceneFileErrors, Overlays) {
 
 }  // namespace
 }  // namespace illum
+
+namespace illum {
+TEST(SceneFile, RayTracingKeys) {
+  const Scene s = parseScene(R"({
+    "lights": [{"position": [1,2,3], "radius": 0.5, "samples": 32}],
+    "raytrace": {"shadows": true, "depth": 3, "samples": 4, "seed": 7},
+    "objects": [{"shape": "sphere", "material": {"reflection": 0.5, "transparency": 0.25, "ior": 1.33, "fresnel": true}}]})");
+  EXPECT_FLOAT_EQ(s.lights[0].radius, 0.5f);
+  EXPECT_EQ(s.lights[0].samples, 32);
+  EXPECT_TRUE(s.raytrace.shadows);
+  EXPECT_EQ(s.raytrace.depth, 3);
+  EXPECT_EQ(s.raytrace.samples, 4);
+  EXPECT_EQ(s.raytrace.seed, 7u);
+  const Material& m = s.objects[0].material;
+  EXPECT_FLOAT_EQ(m.reflection, 0.5f);
+  EXPECT_FLOAT_EQ(m.transparency, 0.25f);
+  EXPECT_FLOAT_EQ(m.ior, 1.33f);
+  EXPECT_TRUE(m.fresnel);
+  EXPECT_THROW(parseScene(R"({"lights": [{"radius": -1}]})"), InputError);
+  EXPECT_THROW(parseScene(R"({"objects": [{"shape": "sphere", "material": {"fresnel": 1}}]})"), InputError);
+}
+}  // namespace illum
