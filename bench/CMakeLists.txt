@@ -26,3 +26,11 @@ endif()
 add_executable(gl_bench gl_bench.cpp)
 target_include_directories(gl_bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gl_bench PRIVATE illum::gl PkgConfig::EPOXY)
+
+# embree_raw: replays illum's Whitted ray tree on a scene, times Embree's traversal alone on
+# those rays and the whole illum::render, and prints both rates (docs/performance.md, "Ray
+# tracing"). Uses the private headers src/rt/embree_scene.h and src/rt/optics.h.
+# bench/compare_povray_rt.sh BUILD_DIR runs it beside the POV-Ray comparison.
+add_executable(embree_raw embree_raw.cpp)
+target_include_directories(embree_raw PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(embree_raw PRIVATE illum::core embree TBB::tbb)

@@ -286,8 +286,10 @@ class MinimalGl {
     using namespace illum::gl;
     const bool pv = mode == MinimalMode::PerVertexPassThrough;
     const bool tf = mode == MinimalMode::PerPixelTransformOnly;
-    meshProgram_ = buildProgram("mesh", assembleStage(tf ? kTransformOnlyVert : embedded::mesh_vert, true),
-                                assembleStage(pv ? kPassThroughFrag : embedded::mesh_frag, true));
+    // The renderer's per-vertex program is the same source built with ILLUM_PER_VERTEX.
+    const char* defines = pv ? "#define ILLUM_PER_VERTEX 1\n" : "";
+    meshProgram_ = buildProgram("mesh", assembleStage(tf ? kTransformOnlyVert : embedded::mesh_vert, true, defines),
+                                assembleStage(pv ? kPassThroughFrag : embedded::mesh_frag, true, defines));
     sphereProgram_ = buildProgram("sphere", assembleStage(embedded::sphere_vert, true),
                                   assembleStage(embedded::sphere_frag, true));
     const glm::mat4 clipFromWorld =

@@ -40,7 +40,7 @@ constexpr int kMaxLights = 16;  // ILLUM_MAX_LIGHTS in lighting.glsl
 // Uniform locations of a lit program, looked up once.
 struct LitProgram {
   GLuint id = 0;
-  GLint clipFromWorld, worldFromObject, normalFromObject, objectFromWorld, perVertex, forward,
+  GLint clipFromWorld, worldFromObject, normalFromObject, objectFromWorld, forward,
       nearPlane, farPlane;
   GLint eye, model, components, sceneAmbient, infiniteViewer, numLights, lightPos, lightAmbient,
       lightDiffuse, lightSpecular, color, ambi, diff, spec, shine;
@@ -51,7 +51,6 @@ struct LitProgram {
     worldFromObject = u("uWorldFromObject");
     normalFromObject = u("uNormalFromObject");
     objectFromWorld = u("uObjectFromWorld");
-    perVertex = u("uPerVertex");
     forward = u("uForward");
     nearPlane = u("uNear");
     farPlane = u("uFar");
@@ -126,7 +125,11 @@ struct GpuMesh {
 }  // namespace
 
 struct Renderer::Impl {
-  LitProgram meshProgram, sphereProgram;
+  // Meshes per pixel and per vertex are two programs (ILLUM_PER_VERTEX), not one with a
+  // uniform branch: on a software rasteriser the unused branch still costs time.
+  LitProgram meshPixel, meshVertex, sphereProgram;
+  // The mesh program of the current shading mode.
+  LitProgram& mesh() { return options.shading == Shading::PerVertex ? meshVertex : meshPixel; }
   GLuint overlayProgram = 0;
   GLint overlayClip = -1, overlayPointSize = -1;
   GpuMesh cube;          // impostor proxy of exact spheres
@@ -171,7 +174,6 @@ struct Renderer::Impl {
       glUniform3fv(p.lightDiffuse, n, glm::value_ptr(ld[0]));
       glUniform3fv(p.lightSpecular, n, glm::value_ptr(ls[0]));
     }
-    glUniform1i(p.perVertex, o.shading == Shading::PerVertex ? 1 : 0);
   }
 
   // Binds a program, with its culling state: meshes two-sided, sphere proxies by back faces.
@@ -206,9 +208,13 @@ struct Renderer::Impl {
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
-  r.meshProgram.id = buildProgram("mesh", assembleStage(embedded::mesh_vert, true),
-                                  assembleStage(embedded::mesh_frag, true));
-  r.meshProgram.locate();
+  r.meshPixel.id = buildProgram("mesh", assembleStage(embedded::mesh_vert, true),
+                                assembleStage(embedded::mesh_frag, true));
+  r.meshPixel.locate();
+  const char* perVertex = "#define ILLUM_PER_VERTEX 1\n";
+  r.meshVertex.id = buildProgram("mesh (per vertex)", assembleStage(embedded::mesh_vert, true, perVertex),
+                                 assembleStage(embedded::mesh_frag, true, perVertex));
+  r.meshVertex.locate();
   r.sphereProgram.id = buildProgram("sphere", assembleStage(embedded::sphere_vert, true),
                                     assembleStage(embedded::sphere_frag, true));
   r.sphereProgram.locate();
@@ -236,7 +242,8 @@ Renderer::~Renderer() {
   r.gouraudSphere.release();
   glDeleteBuffers(1, &r.overlayVbo);
   glDeleteVertexArrays(1, &r.overlayVao);
-  glDeleteProgram(r.meshProgram.id);
+  glDeleteProgram(r.meshPixel.id);
+  glDeleteProgram(r.meshVertex.id);
   glDeleteProgram(r.sphereProgram.id);
   glDeleteProgram(r.overlayProgram);
 }
@@ -290,8 +297,9 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   glDisable(GL_BLEND);
   glPolygonMode(GL_FRONT_AND_BACK, o.wireframe ? GL_LINE : GL_FILL);
   r.setFrameUniforms(r.sphereProgram, frame, o, r.clipFromWorld);
-  r.setFrameUniforms(r.meshProgram, frame, o, r.clipFromWorld);  // leaves the mesh program bound
-  r.bound = &r.meshProgram;
+  r.setFrameUniforms(r.meshVertex, frame, o, r.clipFromWorld);
+  r.setFrameUniforms(r.meshPixel, frame, o, r.clipFromWorld);  // leaves it bound
+  r.bound = &r.meshPixel;
   glDisable(GL_CULL_FACE);  // two-sided meshes: the side facing the viewer is lit (SPEC §7)
 }
 
@@ -300,16 +308,14 @@ void Renderer::drawMesh(MeshHandle h, const Material& m, const glm::mat4& worldF
   if (h.id < 0 || static_cast<std::size_t>(h.id) >= r.meshes.size()) return;
   const GpuMesh& mesh = r.meshes[static_cast<std::size_t>(h.id)];
   if (mesh.indexCount == 0) return;
-  r.use(r.meshProgram);
-  r.setObjectUniforms(r.meshProgram, m, worldFromObject);
+  r.use(r.mesh());
+  r.setObjectUniforms(r.mesh(), m, worldFromObject);
   mesh.draw();
 }
 
 void Renderer::setShading(Shading shading) {
   Impl& r = *impl_;
-  r.options.shading = shading;
-  r.use(r.meshProgram);
-  glUniform1i(r.meshProgram.perVertex, shading == Shading::PerVertex ? 1 : 0);
+  r.options.shading = shading;  // the next draws use that mode's program
 }
 
 void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
@@ -321,8 +327,8 @@ void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
       r.gouraudResolution = r.options.sphereResolution;
     }
     // Gouraud needs vertices, and a wireframe needs edges: a tessellated stand-in.
-    r.use(r.meshProgram);
-    r.setObjectUniforms(r.meshProgram, m, worldFromObject);
+    r.use(r.mesh());
+    r.setObjectUniforms(r.mesh(), m, worldFromObject);
     r.gouraudSphere.draw();
     return;
   }
@@ -337,7 +343,7 @@ void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
 
 void Renderer::endFrame() {
   Impl& r = *impl_;
-  r.use(r.meshProgram);
+  r.use(r.mesh());
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glBindVertexArray(0);
 }

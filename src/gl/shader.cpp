@@ -11,8 +11,9 @@ extern const char* const illumination;
 extern const char* const lighting;
 }  // namespace embedded
 
-std::string assembleStage(const char* body, bool withLighting) {
+std::string assembleStage(const char* body, bool withLighting, const char* defines) {
   std::string s = "#version 330 core\n#define ILLUM_FN\n";
+  s += defines;
   // #line resets keep driver messages pointing into the right file (source string numbers:
   // 1 = illumination.glsl, 2 = lighting.glsl, 3 = the stage).
   s += "#line 1 1\n";

@@ -9,7 +9,8 @@
 namespace illum::gl {
 
 /// The full source of a stage: version, prelude, shared formulas, lighting, `body`.
-std::string assembleStage(const char* body, bool withLighting);
+/// `defines` (e.g. "#define ILLUM_PER_VERTEX 1\n") go right after the version line.
+std::string assembleStage(const char* body, bool withLighting, const char* defines = "");
 /// Compiles and links a program; throws GlError naming `name` with the driver's log.
 GLuint buildProgram(const std::string& name, const std::string& vertex, const std::string& fragment);
 

@@ -1,16 +1,14 @@
 in vec3 vPosition;
 in vec3 vNormal;
 in vec3 vColor;
-uniform int uPerVertex;
 out vec4 fragColor;
 
 void main() {
-  vec3 c;
-  if (uPerVertex != 0) {
-    c = vColor;
-  } else {
-    // Interpolated normal, renormalised: the CPU renderer does the same with barycentrics.
-    c = shade(vPosition, faceViewer(normalize(vNormal), vPosition));
-  }
+#ifdef ILLUM_PER_VERTEX
+  vec3 c = vColor;
+#else
+  // Interpolated normal, renormalised: the CPU renderer does the same with barycentrics.
+  vec3 c = shade(vPosition, faceViewer(normalize(vNormal), vPosition));
+#endif
   fragColor = vec4(illum_clamp_color(c), 1.0);
 }
