@@ -5,6 +5,8 @@
 #include <glm/vec3.hpp>
 #include <string>
 
+#include "illum/texture.h"
+
 namespace illum {
 
 /// A surface material. Defaults are those of the scene format (docs/scene-format.md).
@@ -19,6 +21,14 @@ struct Material {
   float transparency = 0.0f;  ///< kt, refraction weight for the ray tracer (default 0)
   float ior = 1.0f;           ///< index of refraction (default 1)
   bool fresnel = false;       ///< Schlick-weight kr and kt by the angle (default off)
+  // Surface detail (ray tracer):
+  Texture texture;            ///< multiplies `color` at the point's uv (default none)
+  Texture bump;               ///< height field perturbing the normal (default none)
+  float bumpScale = 1.0f;     ///< height units per unit of uv (default 1)
+  Texture normalMap;          ///< tangent-space normals, RGB = (n + 1)/2 (default none)
+
+  /// True when the material has a texture, a bump or a normal map.
+  bool hasDetail() const { return texture.present() || bump.present() || normalMap.present(); }
 
   Material() = default;
   /// libg3x-style constructor, as g3x_Material(col, ambi, diff, spec, shine, alpha).

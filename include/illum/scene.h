@@ -44,7 +44,7 @@ struct RaytraceSettings {
 /// the course model, black background, white ambient light, no objects.
 struct Scene {
   Camera camera;
-  std::vector<PointLight> lights{PointLight{}};
+  std::vector<PointLight> lights = std::vector<PointLight>(1);  ///< one default light
   Model model = Model::Course;
   glm::vec3 background{0.0f};
   glm::vec3 ambient{1.0f};  ///< scene ambient light (course, phong, blinn-phong)

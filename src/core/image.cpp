@@ -106,6 +106,11 @@ void writeJpeg(const Image8& img, const std::string& path, int quality) {
 }
 
 Image8 readImage8(const std::string& path) {
+  if (std::FILE* probe = std::fopen(path.c_str(), "rb")) {
+    std::fclose(probe);
+  } else {
+    throw InputError(path + ": cannot read image: " + std::strerror(errno));
+  }
   int w = 0, h = 0, n = 0;
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 3);
   if (!data) throw InputError(path + ": cannot read image: " + stbi_failure_reason());

@@ -24,6 +24,7 @@
 #include "illum/error.h"
 #include "illum/mesh_file.h"
 #include "illum/primitives.h"
+#include "illum/texture.h"
 #include "illum/transform.h"
 
 namespace illum {
@@ -373,10 +374,29 @@ class SceneReader {
     expectObject(v, "material");
     checkKeys(
         v, {"color", "ambi", "diff", "spec", "shine", "alpha", "reflection", "transparency", "ior",
-            "fresnel"},
+            "fresnel", "texture", "bump", "normal_map"},
         "\"material\"");
     Material m;
+    if (const Value* x = v.find("texture")) {
+      m.texture = texture(*x, "texture");
+      m.color = glm::vec3(1.0f);  // a textured material is the texture's colour unless tinted
+    }
     if (const Value* x = v.find("color")) m.color = color(*x, "color");
+    if (const Value* x = v.find("bump")) {
+      expectObject(*x, "bump");
+      checkKeys(*x, {"image", "waves", "scale"}, "\"bump\"");
+      const Value* image = x->find("image");
+      const Value* waves = x->find("waves");
+      if ((image != nullptr) == (waves != nullptr))
+        fail(x->location(), "\"bump\" needs exactly one of \"image\" (a height map) or \"waves\" (a frequency)");
+      if (image) m.bump = imageTexture(*image, "image");
+      else {
+        m.bump.kind = Texture::Kind::Waves;
+        m.bump.scale = positive(*waves, "waves");
+      }
+      if (const Value* k = x->find("scale")) m.bumpScale = number(*k, "scale");
+    }
+    if (const Value* x = v.find("normal_map")) m.normalMap = imageTexture(*x, "normal_map");
     if (const Value* x = v.find("ambi")) m.ambi = numberIn(*x, "ambi", 0.0f, 1.0f);
     if (const Value* x = v.find("diff")) m.diff = numberIn(*x, "diff", 0.0f, 1.0f);
     if (const Value* x = v.find("spec")) m.spec = numberIn(*x, "spec", 0.0f, 1.0f);
@@ -571,6 +591,49 @@ class SceneReader {
       obj.mesh = meshFile(*file);
     }
     return obj;
+  }
+
+  // --- textures --------------------------------------------------------------------------
+
+  std::string resolve(const std::string& file) const {
+    const std::filesystem::path given(file);
+    return given.is_absolute() ? file : (std::filesystem::path(baseDir_) / given).string();
+  }
+
+  // An image file (a string), located at the value on failure.
+  Texture imageTexture(const Value& v, const std::string& field) const {
+    const std::string& file = string(v, field);
+    if (file.empty()) fail(v.location(), quoted(field) + " must not be empty");
+    try {
+      return loadImageTexture(resolve(file));
+    } catch (const InputError& e) {
+      std::string reason = e.what();
+      const std::string prefix = resolve(file) + ": ";
+      if (reason.compare(0, prefix.size(), prefix) == 0) reason.erase(0, prefix.size());
+      fail(v.location(), "cannot load texture " + quoted(file) + ": " + reason);
+    }
+  }
+
+  // "file.png" | {"image": "file.png"} | {"checker": {"scale": 8, "colors": [[1,1,1],[0,0,0]]}}
+  Texture texture(const Value& v, const std::string& field) const {
+    if (v.isString()) return imageTexture(v, field);
+    expectObject(v, field);
+    checkKeys(v, {"image", "checker"}, quoted(field));
+    if (const Value* x = v.find("image")) return imageTexture(*x, "image");
+    const Value* c = v.find("checker");
+    if (!c) fail(v.location(), quoted(field) + " needs \"image\" or \"checker\"");
+    expectObject(*c, "checker");
+    checkKeys(*c, {"scale", "colors"}, "\"checker\"");
+    Texture t;
+    t.kind = Texture::Kind::Checker;
+    if (const Value* x = c->find("scale")) t.scale = positive(*x, "scale");
+    if (const Value* x = c->find("colors")) {
+      expectArray(*x, "colors");
+      if (x->items().size() != 2) fail(x->location(), "\"colors\" must be an array of 2 colours");
+      t.colorA = color(x->items()[0], "colors[0]");
+      t.colorB = color(x->items()[1], "colors[1]");
+    }
+    return t;
   }
 
   Mesh meshFile(const Value& v) const {

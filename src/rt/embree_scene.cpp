@@ -53,6 +53,7 @@ MeshGeom worldMesh(const Mesh& mesh, const glm::mat4& M, unsigned object) {
   const std::size_t n = mesh.positions.size();
   g.positions.resize(n + 1, glm::vec3(0.0f));
   g.triangles = mesh.triangles;
+  if (mesh.uvs.size() == n) g.uvs = mesh.uvs;
   const bool mirrored = glm::determinant(glm::mat3(M)) < 0.0f;
   if (mirrored)
     for (glm::uvec3& t : g.triangles) std::swap(t.y, t.z);
@@ -222,7 +223,15 @@ SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
     const glm::dvec3 d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
     const glm::dvec3 po = glm::dvec3(s.objectFromWorld * glm::dvec4(o + static_cast<double>(rh.ray.tfar) * d, 1.0));
     const double lo = glm::length(po);
-    h.position = glm::vec3(s.worldFromObject * glm::dvec4(lo > 0.0 ? po / lo : po, 1.0));
+    const glm::dvec3 pu = lo > 0.0 ? po / lo : po;
+    h.position = glm::vec3(s.worldFromObject * glm::dvec4(pu, 1.0));
+    // uv as makeSphere lays them: u = longitude / 2π, v = latitude / π + ½.
+    double u = std::atan2(pu.y, pu.x) / (2.0 * 3.14159265358979323846);
+    if (u < 0.0) u += 1.0;
+    h.uv = glm::vec2(static_cast<float>(u), static_cast<float>(std::asin(glm::clamp(pu.z, -1.0, 1.0)) / 3.14159265358979323846 + 0.5));
+    const glm::dvec3 tw = glm::dmat3(s.worldFromObject) * glm::dvec3(-pu.y, pu.x, 0.0);
+    const double lt = glm::length(tw);
+    h.tangent = lt > 1e-12 ? glm::vec3(tw / lt) : glm::vec3(0.0f);
     h.normal = glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
     h.geometricNormal = h.normal;
     return h;
@@ -241,6 +250,19 @@ SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
   h.geometricNormal = lg > 0.0f ? ng / lg : glm::vec3(0.0f, 0.0f, 1.0f);
   const float len = glm::length(n);
   h.normal = len > 0.0f ? n / len : h.geometricNormal;
+  if (!g.uvs.empty()) {
+    const glm::vec2 t0 = g.uvs[tri.x], t1 = g.uvs[tri.y], t2 = g.uvs[tri.z];
+    h.uv = w * t0 + u * t1 + v * t2;
+    // ∂P/∂u of the triangle from its edges in position and uv space.
+    const glm::vec3 e1 = g.positions[tri.y] - g.positions[tri.x], e2 = g.positions[tri.z] - g.positions[tri.x];
+    const glm::vec2 d1 = t1 - t0, d2 = t2 - t0;
+    const float det = d1.x * d2.y - d2.x * d1.y;
+    if (std::abs(det) > 1e-20f) {
+      const glm::vec3 dpdu = (d2.y * e1 - d1.y * e2) / det;
+      const float lt = glm::length(dpdu);
+      if (lt > 0.0f) h.tangent = dpdu / lt;
+    }
+  }
   return h;
 }
 

@@ -7,6 +7,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct SphereGeom {
 struct MeshGeom {
   std::vector<glm::vec3> positions;  ///< world space, padded by one float for Embree
   std::vector<glm::vec3> normals;    ///< world-space unit vertex normals
+  std::vector<glm::vec2> uvs;        ///< per-vertex uvs, or empty
   std::vector<glm::uvec3> triangles;
   unsigned object;
 };
@@ -37,6 +39,8 @@ struct SurfaceHit {
   glm::vec3 position;
   glm::vec3 normal;   ///< unit, interpolated (meshes) or exact (spheres); not yet flipped
   glm::vec3 geometricNormal;  ///< unit normal of the surface itself (triangle, or sphere's)
+  glm::vec2 uv{0.0f};         ///< texture coordinates (mesh uvs; spheres: longitude, latitude)
+  glm::vec3 tangent{0.0f};    ///< unit ∂P/∂u, or zero where undefined
   unsigned object;
   float t;
 };

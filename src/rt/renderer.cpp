@@ -98,12 +98,42 @@ glm::vec3 traceRay(const Frame& f, const Ray& ray, int depth, Rng& rng);
 // Colour at a hit: the model's local colour (with shadows when asked), plus
 // kr × (colour seen along the mirror direction) + kt × (colour seen along the refracted
 // direction) — Whitted's formula (SPEC §8).
+// The material and normal at a hit once textures, bump maps and normal maps are applied: the
+// texture multiplies the colour; a bump map tilts N by the height's gradient along the
+// tangent frame, N' = normalize(N − s (h_u T + h_v B)); a normal map replaces N by
+// T n_x + B n_y + N n_z with n = 2·rgb − 1 (tangent space, T = ∂P/∂u, B = N × T).
+void applyDetail(const Material& m, const rt::SurfaceHit& hit, Material& out, glm::vec3& N) {
+  out = m;
+  if (m.texture.present()) out.color = m.color * m.texture.sample(hit.uv);
+  if (!m.bump.present() && !m.normalMap.present()) return;
+  glm::vec3 T = hit.tangent - glm::dot(hit.tangent, N) * N;  // Gram-Schmidt against N
+  const float lt = glm::length(T);
+  if (lt < 1e-6f) return;  // no tangent frame here (a pole): the normal stays
+  T /= lt;
+  const glm::vec3 B = glm::cross(N, T);
+  if (m.normalMap.present()) {
+    const glm::vec3 n = 2.0f * m.normalMap.sample(hit.uv) - 1.0f;
+    const glm::vec3 p = n.x * T + n.y * B + n.z * N;
+    if (glm::length(p) > 0.0f) N = glm::normalize(p);
+  }
+  if (m.bump.present()) {
+    const glm::vec2 g = m.bumpScale * m.bump.heightGradient(hit.uv);
+    N = glm::normalize(N - g.x * T - g.y * B);
+  }
+}
+
 glm::vec3 shadeHit(const Frame& f, const Ray& ray, const rt::SurfaceHit& hit, int depth, Rng& rng) {
   const Object& obj = f.scene.objects[hit.object];
-  const Material& m = obj.material;
   // Light the side facing the viewer (SPEC §7).
   const bool backFacing = glm::dot(hit.normal, ray.direction) > 0.0f;
-  const glm::vec3 N = backFacing ? -hit.normal : hit.normal;
+  glm::vec3 N = backFacing ? -hit.normal : hit.normal;
+  Material detailed;
+  const Material* mp = &obj.material;
+  if (obj.material.hasDetail()) {
+    applyDetail(obj.material, hit, detailed, N);
+    mp = &detailed;
+  }
+  const Material& m = *mp;
   if (!f.whitted) return shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights);
 
   glm::vec3 color;
