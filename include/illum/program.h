@@ -108,6 +108,8 @@ class Program {
  private:
   int runWindow();
   int runHeadless(const std::string& out, int frames);
+  int finish(int rc);
+  int fail(const char* what);
   void frame();
 
   std::string name_;

@@ -46,35 +46,12 @@ int parseComponents(const std::string& list) {
   return mask;
 }
 
-glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
-                     glm::vec3 eye, const std::vector<PointLight>& lights,
-                     const float* visibility) {
-  const int model = static_cast<int>(ctx.model);
-  const glm::vec3 v = glsl::illum_view_vector(model, glm::normalize(eye - P), ctx.infiniteViewer);
-  glm::vec3 c(0.0f);
-  if (ctx.components & Ambient) c += glsl::illum_ambient(model, m.color, m.ambi, ctx.sceneAmbient);
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    const PointLight& L = lights[i];
-    const glm::vec3 toLight = L.position - P;
-    const float d = glm::length(toLight);
-    if (d <= 0.0f) continue;
-    const glm::vec3 w = toLight / d;
-    // The light's own ambient (opengl model) is never shadowed; diffuse and specular are
-    // scaled by the visible part of the light.
-    c += glsl::illum_light_contribution(model, ctx.components & Ambient, N, w, v, m.color, m.ambi,
-                                        m.diff, m.spec, m.shine, L.ambient, L.diffuse, L.specular);
-    const float vis = visibility ? visibility[i] : 1.0f;
-    if (vis > 0.0f)
-      c += vis * glsl::illum_light_contribution(model, ctx.components & (Diffuse | Specular), N, w,
-                                                v, m.color, m.ambi, m.diff, m.spec, m.shine,
-                                                L.ambient, L.diffuse, L.specular);
-  }
-  return c;
-}
+namespace {
 
-glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
-                     glm::vec3 eye, const std::vector<PointLight>& lights,
-                     const bool* lightVisible) {
+// The shading loop of both shadePoint overloads; visibleAt(i) is light i's visible fraction.
+template <class Visibility>
+glm::vec3 shadeWith(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
+                    glm::vec3 eye, const std::vector<PointLight>& lights, Visibility visibleAt) {
   const int model = static_cast<int>(ctx.model);
   const glm::vec3 v = glsl::illum_view_vector(model, glm::normalize(eye - P), ctx.infiniteViewer);
   glm::vec3 c(0.0f);
@@ -84,14 +61,39 @@ glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, 
     const glm::vec3 toLight = L.position - P;
     const float d = glm::length(toLight);
     if (d <= 0.0f) continue;  // a light exactly on the surface lights nothing
-    // A shadowed point keeps only that light's ambient term (issue 4).
-    const int comps = (lightVisible && !lightVisible[i]) ? (ctx.components & Ambient)
-                                                         : ctx.components;
-    c += glsl::illum_light_contribution(model, comps, N, toLight / d, v, m.color, m.ambi,
-                                        m.diff, m.spec, m.shine, L.ambient, L.diffuse,
-                                        L.specular);
+    const glm::vec3 w = toLight / d;
+    const float vis = visibleAt(i);
+    auto terms = [&](int comps) {
+      return glsl::illum_light_contribution(model, comps, N, w, v, m.color, m.ambi, m.diff, m.spec,
+                                            m.shine, L.ambient, L.diffuse, L.specular);
+    };
+    if (vis >= 1.0f) {
+      c += terms(ctx.components);
+    } else {
+      // A (partly) hidden light keeps its own ambient term (opengl model); its diffuse and
+      // specular terms are scaled by the visible part (issue 4: shadows).
+      c += terms(ctx.components & Ambient);
+      if (vis > 0.0f) c += vis * terms(ctx.components & (Diffuse | Specular));
+    }
   }
   return c;
+}
+
+}  // namespace
+
+glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
+                     glm::vec3 eye, const std::vector<PointLight>& lights,
+                     const float* visibility) {
+  return shadeWith(ctx, m, P, N, eye, lights,
+                   [visibility](std::size_t i) { return visibility ? visibility[i] : 1.0f; });
+}
+
+glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
+                     glm::vec3 eye, const std::vector<PointLight>& lights,
+                     const bool* lightVisible) {
+  return shadeWith(ctx, m, P, N, eye, lights, [lightVisible](std::size_t i) {
+    return !lightVisible || lightVisible[i] ? 1.0f : 0.0f;
+  });
 }
 
 }  // namespace illum

@@ -105,6 +105,18 @@ void Program::frame() {
   renderer_->drawOverlay(frame_, drawer_.overlay_, options_);
 }
 
+// Releases the GPU objects while the context still exists; returns rc.
+int Program::finish(int rc) {
+  drawer_.cache_.clear();
+  renderer_.reset();
+  return rc;
+}
+
+int Program::fail(const char* what) {
+  std::fprintf(stderr, "illum: %s: %s\n", name_.c_str(), what);
+  return finish(1);
+}
+
 int Program::run() {
   if (width_ <= 0 || height_ <= 0) {
     std::fprintf(stderr, "illum: %s: the window size must be positive, got %dx%d\n", name_.c_str(), width_, height_);
@@ -137,16 +149,12 @@ int Program::runHeadless(const std::string& out, int frames) {
     }
     writePng(to8bit(fb.read()), out);
     if (exit_) exit_();
-    drawer_.cache_.clear();
-    renderer_.reset();
-    return 0;
+    return finish(0);
   } catch (const gl::GlError& e) {
-    std::fprintf(stderr, "illum: %s: %s\n", name_.c_str(), e.what());
+    return fail(e.what());
   } catch (const InputError& e) {
-    std::fprintf(stderr, "illum: %s: %s\n", name_.c_str(), e.what());
+    return fail(e.what());
   }
-  renderer_.reset();
-  return 1;
 }
 
 namespace {
@@ -288,16 +296,12 @@ int Program::runWindow() {
       window.swapBuffers();
     }
     if (exit_) exit_();
-    drawer_.cache_.clear();
-    renderer_.reset();
-    return 0;
+    return finish(0);
   } catch (const gl::GlError& e) {
-    std::fprintf(stderr, "illum: %s: %s\n", name_.c_str(), e.what());
+    return fail(e.what());
   } catch (const InputError& e) {
-    std::fprintf(stderr, "illum: %s: %s\n", name_.c_str(), e.what());
+    return fail(e.what());
   }
-  renderer_.reset();
-  return 1;
 }
 
 }  // namespace illum

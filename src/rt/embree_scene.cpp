@@ -80,6 +80,14 @@ MeshGeom worldMesh(const Mesh& mesh, const glm::mat4& M, unsigned object) {
   return g;
 }
 
+// Ray k of a packet of N, in the sphere's object space (double precision).
+void objectRay(const SphereGeom& s, RTCRayN* ray, unsigned N, unsigned k, glm::dvec3& oo, glm::dvec3& od) {
+  const glm::dvec3 o(RTCRayN_org_x(ray, N, k), RTCRayN_org_y(ray, N, k), RTCRayN_org_z(ray, N, k));
+  const glm::dvec3 d(RTCRayN_dir_x(ray, N, k), RTCRayN_dir_y(ray, N, k), RTCRayN_dir_z(ray, N, k));
+  oo = glm::dvec3(s.objectFromWorld * glm::dvec4(o, 1.0));
+  od = glm::dmat3(s.objectFromWorld) * d;
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(const Scene& scene) {
@@ -171,12 +179,8 @@ void EmbreeScene::sphereIntersect(const RTCIntersectFunctionNArguments* args) {
   RTCHitN* hit = RTCRayHitN_HitN(rh, args->N);
   for (unsigned k = 0; k < args->N; ++k) {
     if (!args->valid[k]) continue;
-    const glm::dvec3 o(RTCRayN_org_x(ray, args->N, k), RTCRayN_org_y(ray, args->N, k),
-                       RTCRayN_org_z(ray, args->N, k));
-    const glm::dvec3 d(RTCRayN_dir_x(ray, args->N, k), RTCRayN_dir_y(ray, args->N, k),
-                       RTCRayN_dir_z(ray, args->N, k));
-    const glm::dvec3 oo = glm::dvec3(s.objectFromWorld * glm::dvec4(o, 1.0));
-    const glm::dvec3 od = glm::dmat3(s.objectFromWorld) * d;
+    glm::dvec3 oo, od;
+    objectRay(s, ray, args->N, k, oo, od);
     const double t = unitSphereHit(oo, od, RTCRayN_tnear(ray, args->N, k),
                                    RTCRayN_tfar(ray, args->N, k));
     if (t < 0.0) continue;
@@ -199,12 +203,8 @@ void EmbreeScene::sphereOccluded(const RTCOccludedFunctionNArguments* args) {
   RTCRayN* ray = args->ray;
   for (unsigned k = 0; k < args->N; ++k) {
     if (!args->valid[k]) continue;
-    const glm::dvec3 o(RTCRayN_org_x(ray, args->N, k), RTCRayN_org_y(ray, args->N, k),
-                       RTCRayN_org_z(ray, args->N, k));
-    const glm::dvec3 d(RTCRayN_dir_x(ray, args->N, k), RTCRayN_dir_y(ray, args->N, k),
-                       RTCRayN_dir_z(ray, args->N, k));
-    const glm::dvec3 oo = glm::dvec3(s.objectFromWorld * glm::dvec4(o, 1.0));
-    const glm::dvec3 od = glm::dmat3(s.objectFromWorld) * d;
+    glm::dvec3 oo, od;
+    objectRay(s, ray, args->N, k, oo, od);
     if (unitSphereHit(oo, od, RTCRayN_tnear(ray, args->N, k), RTCRayN_tfar(ray, args->N, k)) >= 0.0)
       RTCRayN_tfar(ray, args->N, k) = -std::numeric_limits<float>::infinity();
   }
