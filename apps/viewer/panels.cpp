@@ -34,6 +34,8 @@ void scenePanel(ViewState& s) {
   ImGui::Checkbox("wireframe (TAB)", &s.draw.wireframe);
   ImGui::SameLine();
   ImGui::Checkbox("axes (Ctrl+r)", &s.showAxes);
+  ImGui::SameLine();
+  ImGui::Checkbox("normals", &s.showNormals);
   ImGui::Checkbox("mouse moves the light", &s.mouseMovesLight);
   ImGui::ColorEdit3("background", &s.scene.background.x);
 }

@@ -34,6 +34,7 @@ struct ViewState {
   int selectedObject = 0, selectedLight = 0;
   bool mouseMovesLight = false;  ///< libg3x's "mouse: cam | light" switch
   bool showHelp = false, showAxes = false, animate = false, showPanels = true;
+  bool showNormals = false;      ///< overlay arrows along the surfaces' normals
   float lightSpin = 0.5f;        ///< radians per second about Z while animating
 
   // Mouse.

@@ -11,6 +11,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
@@ -20,6 +21,7 @@
 #include "illum/gl/window.h"
 #include "illum/interaction.h"
 #include "illum/scene_file.h"
+#include "illum/transform.h"
 #include "input.h"
 #include "panels.h"
 
@@ -150,10 +152,35 @@ void reloadIfChanged(ViewState& s, Camera& fileCamera) {
   }
 }
 
+// Arrows along the normals: at (at most ~400) vertices of each mesh, and on a 16 x 8 grid
+// of each exact sphere.
+void addNormals(const Scene& scene, float length, gl::Overlay& ov) {
+  const glm::vec3 color(0.3f, 1.0f, 0.5f);
+  for (const Object& o : scene.objects) {
+    const glm::mat3 nm = normalMatrix(o.worldFromObject);
+    if (o.kind == Object::Kind::Sphere) {
+      for (int i = 0; i < 16; ++i)
+        for (int j = 1; j < 8; ++j) {
+          const float t = 6.2831853f * i / 16, p = -1.5707963f + 3.1415926f * j / 8;
+          const glm::vec3 n(std::cos(t) * std::cos(p), std::sin(t) * std::cos(p), std::sin(p));
+          addArrow(ov, glm::vec3(o.worldFromObject * glm::vec4(n, 1.0f)), length * glm::normalize(nm * n), color);
+        }
+      continue;
+    }
+    const Mesh& m = o.mesh;
+    if (m.normals.size() != m.positions.size()) continue;
+    const std::size_t step = std::max<std::size_t>(1, m.positions.size() / 400);
+    for (std::size_t k = 0; k < m.positions.size(); k += step)
+      addArrow(ov, glm::vec3(o.worldFromObject * glm::vec4(m.positions[k], 1.0f)),
+               length * glm::normalize(nm * m.normals[k]), color);
+  }
+}
+
 void buildOverlay(const ViewState& s, gl::Overlay& ov) {
   ov.lines.clear();
   ov.points.clear();
   if (s.showAxes) addAxes(ov, glm::vec3(0.0f), 1.0f);
+  if (s.showNormals) addNormals(s.scene, 0.04f * s.dist, ov);
   if (s.mouseMovesLight || s.showAxes)
     for (const PointLight& L : s.scene.lights) addPoint(ov, L.position, glm::vec3(1.0f, 1.0f, 0.3f));
   if (s.probe.active && !s.scene.lights.empty()) {

@@ -237,3 +237,30 @@ TEST(Raytrace, SoftShadowsAndSupersamplingAreDeterministic) {
   seeded.raytrace.seed = 99;
   EXPECT_NE(to8bit(render(seeded, ss)).rgb, to8bit(render(s, ss)).rgb);
 }
+
+TEST(Raytrace, HugeAndTinyScenesGiveTheSamePicture) {
+  // The same scene with shadows and mirrors, scaled by 1e-3 and 1e4 (camera, lights, objects,
+  // near and far): offsets that scale with the scene keep the picture the same.
+  auto scaled = [](float k) {
+    Scene s = shadowScene(Model::Course);
+    s.objects[1].material.reflection = 0.5f;
+    s.objects[0].material.reflection = 0.3f;
+    s.camera.position *= k;
+    s.camera.near *= k;
+    s.camera.far *= k;
+    s.lights[0].position *= k;
+    for (Object& o : s.objects) o.worldFromObject = scaling(glm::vec3(k)) * o.worldFromObject;
+    return to8bit(render(s, RenderOptions(96, 72)));
+  };
+  const Image8 unit = scaled(1.0f);
+  for (float k : {1e-3f, 1e4f}) {
+    const Image8 img = scaled(k);
+    int close = 0;
+    for (std::size_t i = 0; i < img.rgb.size(); i += 3) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(img.rgb[i + c] - unit.rgb[i + c]));
+      close += d <= 2;
+    }
+    EXPECT_GE(close, static_cast<int>(img.rgb.size() / 3 * 995 / 1000)) << "scale " << k;
+  }
+}
