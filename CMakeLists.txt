@@ -8,6 +8,9 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Everything is position-independent: the libg3x layer is a shared library (libg3x.so) that
+# C programs link with `pkg-config --libs g3x`, and it contains the other libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -70,9 +73,23 @@ add_library(illum::gl ALIAS illum_gl)
 target_include_directories(illum_gl PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(illum_gl PUBLIC illum::core PRIVATE PkgConfig::EPOXY)
 
-# --- the command line, with the viewer (GLFW + Dear ImGui; ImGui stays out of the library) ---
+# --- illum::g3x: libg3x's API on illum (libg3x.so + g3x.pc), for the course's C programs ---
+find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
+file(GLOB ILLUM_G3X_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/g3x/*.cpp)
+add_library(illum_g3x SHARED ${ILLUM_G3X_SOURCES})
+add_library(illum::g3x ALIAS illum_g3x)
+set_target_properties(illum_g3x PROPERTIES OUTPUT_NAME g3x LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(illum_g3x PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include/g3x> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_SOURCE_DIR}/src)
+# Our own sources call the real glEnable/glDisable (g3x.h wraps them for programs).
+target_compile_definitions(illum_g3x PRIVATE G3X_NO_GL_WRAPPERS)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+target_link_libraries(illum_g3x PUBLIC OpenGL::GL PRIVATE illum::gl PkgConfig::EPOXY PkgConfig::IMGUI glfw)
+configure_file(${CMAKE_SOURCE_DIR}/cmake/g3x.pc.in ${CMAKE_BINARY_DIR}/g3x.pc @ONLY)
+
+# --- the command line, with the viewer (GLFW + Dear ImGui; ImGui stays out of the library) ---
 target_link_libraries(illum_gl PRIVATE glfw)
 file(GLOB ILLUM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/viewer/*.cpp)
 add_executable(illum apps/illum/main.cpp apps/illum/commands.cpp ${ILLUM_VIEWER_SOURCES})

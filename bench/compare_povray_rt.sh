@@ -88,7 +88,7 @@ EOF
 checks="check-depth1 check-depth2 check-glass"
 for c in $checks; do
   "$build/scene_to_pov" "$c.json" "$c.pov" --width 320 --height 240 >/dev/null 2>"$c.convert.err"
-  pov "$c.pov" "$c-povray.png" 320 240 -GA
+  pov "$c.pov" "$c-povray.png" 320 240 >"$c.povray.log" 2>&1
   "$build/illum" render "$c.json" -o "$c-illum.png" --width 320 --height 240 -q
   "$build/image_diff" "$c-illum.png" "$c-povray.png" --json >"$c.diff.json"
 done

@@ -1,0 +1,74 @@
+#pragma once
+// The state of a libg3x program on illum: one window (or headless drawing area), one camera,
+// one light, the callbacks and the controls, as libg3x keeps them in its modules' statics.
+
+#include <string>
+#include <vector>
+
+#include "g3x/g3x.h"
+#include "illum/camera.h"
+
+namespace illum::g3x {
+
+struct Control {
+  enum class Kind { ScrollH, ScrollV, Switch, Button, PopUp } kind;
+  std::string name, info;
+  double* d = nullptr;
+  int* i = nullptr;
+  bool* flag = nullptr;
+  double min = 0, max = 1, mf = 1;
+  void (*action)(void) = nullptr;
+};
+
+struct KeyAction {
+  char key;
+  void (*action)(void);
+  std::string info;
+};
+
+struct State {
+  std::string name = "g3x";
+  int width = 512, height = 512;  // the drawing area (libg3x's DFT_PIXWIDTH/HEIGHT)
+  bool initialised = false, started = false;
+  void (*init)(void) = nullptr;
+  void (*ctrl)(void) = nullptr;
+  void (*evts)(void) = nullptr;
+  void (*draw)(void) = nullptr;
+  void (*anim)(void) = nullptr;
+  void (*exit)(void) = nullptr;
+  int refreshFreq = 1;
+  bool running = false;  // the animation: paused until SPACE (or g3x_SetRefreshFreq)
+  double bkg = 0.0;
+  bool fill = true, axes = false, help = false, fullscreen = false;
+  bool mouseMovesLight = false;
+  bool courseModel = false;   // G3X_MODEL=course: the course model per pixel
+  bool lighting = true;       // what the program last asked of GL_LIGHTING
+
+  // Camera (6d layout: position and target by pointer; ours unless tracking).
+  G3Xpoint camPos{5, 5, 5}, camTar{0, 0, 0};
+  G3Xcamera cam{};
+  // Light.
+  G3Xlight light{};
+
+  std::vector<Control> controls;
+  std::vector<KeyAction> keys;
+  int pressedButton = -1;
+  bool quit = false;
+
+  /// The illum camera of the current g3x camera (gluLookAt(pos, tar, upv), gluPerspective).
+  Camera camera() const;
+};
+
+/// The program's state (one per process, as libg3x's).
+State& state();
+
+/// libg3x's kind of message on stderr: "[g3x] <what>".
+void warn(const std::string& what);
+
+/// The course-model program (G3X_MODEL=course): compiled on first use in the current context.
+void courseBegin();               ///< binds it for the frame
+void courseEnd();                 ///< unbinds it
+void courseMaterial(const G3Xcolor& col, float ambi, float diff, float spec, float shine);
+void courseLighting(bool on);     ///< GL_LIGHTING switched by the program
+
+}  // namespace illum::g3x

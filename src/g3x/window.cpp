@@ -1,0 +1,505 @@
+// libg3x's window and main loop on illum: a GLFW window with a compatibility-profile context
+// (OpenGL 1.x calls work), or headless through EGL when G3X_SNAPSHOT is set; libg3x's GL state,
+// mouse, keys and controls (shared/SPEC.md §6, shared/LIBG3X.md §1.1, §2, §3).
+
+#include <epoxy/gl.h>
+// GLFW after epoxy.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl2.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <glm/gtc/type_ptr.hpp>
+#include <memory>
+
+#include "illum/error.h"
+#include "illum/gl/context.h"
+#include "illum/image.h"
+#include "illum/interaction.h"
+#include "state.h"
+
+namespace illum::g3x {
+
+State& state() {
+  static State s;
+  static bool wired = false;
+  if (!wired) {  // the camera's points are ours until g3x_SetCameraTracking
+    s.cam.pos = &s.camPos;
+    s.cam.tar = &s.camTar;
+    wired = true;
+  }
+  return s;
+}
+
+void warn(const std::string& what) { std::fprintf(stderr, "[g3x] %s\n", what.c_str()); }
+
+namespace {
+
+constexpr int kPanelWidth = 240;
+GLFWwindow* gWindow = nullptr;
+
+void defaults(State& s) {
+  // libg3x's InitWindow: camera θ = φ = π/4, dist 10 (its position stays (5,5,5) until the
+  // first move, as in libg3x), gluPerspective(20°, w/h, 0.1, 100); the light at
+  // (π/4, π/4, 10) ≈ (5, 5, 7.07), white, steps 0.125.
+  s.camPos = G3Xpoint{5, 5, 5};
+  s.camTar = G3Xpoint{0, 0, 0};
+  s.cam.upv = G3Xvector{0, 0, 1};
+  s.cam.theta = s.cam.phi = 0.25 * 3.14159265358979323846;
+  s.cam.dist = 10.0;
+  s.cam.near = 20.0;
+  s.cam.far = 100.0;
+  s.cam.open = 0.1;
+  g3x_SetLightSpheric(0.25 * 3.14159265358979323846, 0.25 * 3.14159265358979323846, 10.0);
+  s.light.ambi = s.light.diff = s.light.spec = G3Xcolor{1, 1, 1, 0};
+  s.light.dx = s.light.dy = s.light.dz = 0.125;
+}
+
+void setCallback(void (*&slot)(void), void (*f)(void), const char* fn) {
+  State& s = state();
+  if (s.started) {
+    warn(std::string(fn) + ": called after g3x_MainStart (ignored)");
+    return;
+  }
+  if (!f) {
+    warn(std::string(fn) + ": NULL function (ignored)");
+    return;
+  }
+  slot = f;
+}
+
+// libg3x's GL state at start-up (g3x_window.c, MainStart): LIGHT0, depth test, NORMALIZE, the
+// light's colours, a white initial material of shininess 0; no glLightModel (GL's defaults).
+void initialState() {
+  const G3Xlight& l = state().light;
+  glClearColor(0, 0, 0, 0);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_NORMALIZE);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, &l.ambi.r);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, &l.diff.r);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, &l.spec.r);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &l.ambi.r);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &l.diff.r);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &l.spec.r);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 0.0f);
+}
+
+void drawAxes() {
+  glDisable(GL_LIGHTING);
+  courseLighting(false);
+  glBegin(GL_LINES);
+  glColor3f(1.f, .2f, .2f); glVertex3d(0, 0, 0); glVertex3d(1, 0, 0);
+  glColor3f(.2f, 1.f, .2f); glVertex3d(0, 0, 0); glVertex3d(0, 1, 0);
+  glColor3f(.3f, .3f, 1.f); glVertex3d(0, 0, 0); glVertex3d(0, 0, 1);
+  glEnd();
+  glEnable(GL_LIGHTING);
+  courseLighting(true);
+}
+
+// One frame of libg3x's g3x_DrawDisplay into the current framebuffer's drawing area.
+void drawFrame() {
+  State& s = state();
+  const Camera cam = s.camera();
+  glViewport(0, 0, s.width, s.height);
+  glClearColor(static_cast<float>(s.bkg), static_cast<float>(s.bkg), static_cast<float>(s.bkg), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(glm::value_ptr(cam.clipFromView(static_cast<float>(s.width) / s.height)));  // gluPerspective
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixf(glm::value_ptr(cam.viewFromWorld()));  // gluLookAt(pos, tar, upv)
+  glEnable(GL_LIGHTING);
+  glPolygonMode(GL_FRONT_AND_BACK, s.fill ? GL_FILL : GL_LINE);
+  const GLfloat pos[4] = {static_cast<float>(s.light.pos.x), static_cast<float>(s.light.pos.y),
+                          static_cast<float>(s.light.pos.z), 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, pos);  // positional, fixed in the world
+  glLightfv(GL_LIGHT0, GL_AMBIENT, &s.light.ambi.r);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, &s.light.diff.r);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, &s.light.spec.r);
+  if (s.courseModel) courseBegin();
+  if (s.axes) drawAxes();
+  glPushMatrix();
+  if (s.evts) s.evts();
+  if (s.draw) s.draw();
+  glPopMatrix();
+  if (s.courseModel) courseEnd();
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+Image8 readDrawingArea() {
+  const State& s = state();
+  Image8 img;
+  img.width = s.width;
+  img.height = s.height;
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(s.width) * s.height * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, s.width, s.height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  img.rgb.resize(rgb.size());
+  const std::size_t row = static_cast<std::size_t>(s.width) * 3;
+  for (int y = 0; y < s.height; ++y)  // OpenGL's first row is the bottom one
+    std::memcpy(&img.rgb[y * row], &rgb[(s.height - 1 - y) * row], row);
+  return img;
+}
+
+void snapshot(const char* ext) {
+  const std::string file = snapshotName(state().name, ext);
+  try {
+    const Image8 img = readDrawingArea();
+    if (std::strcmp(ext, "png") == 0) writePng(img, file);
+    else writeJpeg(img, file);
+    std::fprintf(stderr, "[g3x] snapshot %s\n", file.c_str());
+  } catch (const InputError& e) {
+    warn(e.what());
+  }
+}
+
+void printHelp() {
+  const State& s = state();
+  std::printf(
+      "[g3x] keys: ESC/Ctrl+q quit, ? help, Ctrl+f full screen, Ctrl+r axes, Ctrl+w background,\n"
+      "      Ctrl+j/Ctrl+p JPEG/PNG snapshot, x/X y/Y z/Z light, SPACE animation, TAB wireframe,\n"
+      "      Ctrl+m fixed-function OpenGL / course model per pixel\n"
+      "      mouse: left drag orbit, wheel zoom, middle drag pan, right click camera/light\n"
+      "camera (%.3f, %.3f, %.3f) theta %.3f phi %.3f dist %.3f\n"
+      "light  (%.3f, %.3f, %.3f) theta %.3f phi %.3f dist %.3f\n",
+      s.cam.pos->x, s.cam.pos->y, s.cam.pos->z, s.cam.theta, s.cam.phi, s.cam.dist, s.light.pos.x,
+      s.light.pos.y, s.light.pos.z, s.light.theta, s.light.phi, s.light.dist);
+  for (const KeyAction& k : s.keys) std::printf("key '%c': %s\n", k.key, k.info.c_str());
+  for (const Control& c : s.controls)
+    if (!c.info.empty()) std::printf("%s: %s\n", c.name.c_str(), c.info.c_str());
+  std::fflush(stdout);
+}
+
+// --- window callbacks ---------------------------------------------------------------------
+
+double gLastX = 0, gLastY = 0;
+bool gLeft = false, gMiddle = false;
+
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+  State& s = state();
+  if (mods & GLFW_MOD_CONTROL) {
+    switch (key) {
+      case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
+      case GLFW_KEY_F: s.fullscreen = !s.fullscreen; break;
+      case GLFW_KEY_R: s.axes = !s.axes; break;
+      case GLFW_KEY_W: s.bkg = 1.0 - s.bkg; break;
+      case GLFW_KEY_J: snapshot("jpg"); break;
+      case GLFW_KEY_P: snapshot("png"); break;
+      case GLFW_KEY_M: s.courseModel = !s.courseModel; break;
+      default: break;
+    }
+    return;
+  }
+  if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
+  else if (key == GLFW_KEY_TAB) s.fill = !s.fill;
+  else if (key == GLFW_KEY_SPACE && s.anim) s.running = !s.running;
+}
+
+void onChar(GLFWwindow*, unsigned int c) {
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  State& s = state();
+  G3Xpoint& p = s.light.pos;
+  switch (c) {
+    case '?': s.help = !s.help; printHelp(); return;
+    case 'x': p.x -= s.light.dx; return;
+    case 'X': p.x += s.light.dx; return;
+    case 'y': p.y -= s.light.dy; return;
+    case 'Y': p.y += s.light.dy; return;
+    case 'z': p.z -= s.light.dz; return;
+    case 'Z': p.z += s.light.dz; return;
+    case ' ': return;
+    default: break;
+  }
+  for (const KeyAction& k : s.keys)
+    if (static_cast<unsigned>(static_cast<unsigned char>(k.key)) == c) {
+      k.action();
+      return;
+    }
+  std::fprintf(stderr, "KEY '%c' (%u) : nothing attached\n", c < 128 ? static_cast<char>(c) : '?', c);
+}
+
+void onButton(GLFWwindow* w, int button, int action, int) {
+  glfwGetCursorPos(w, &gLastX, &gLastY);
+  if (action == GLFW_PRESS && (ImGui::GetIO().WantCaptureMouse || gLastX >= state().width)) return;
+  if (button == GLFW_MOUSE_BUTTON_LEFT) gLeft = action == GLFW_PRESS;
+  if (button == GLFW_MOUSE_BUTTON_MIDDLE) gMiddle = action == GLFW_PRESS;
+  if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS) state().mouseMovesLight = !state().mouseMovesLight;
+}
+
+void onCursor(GLFWwindow*, double x, double y) {
+  State& s = state();
+  const float dx = static_cast<float>(x - gLastX), dy = static_cast<float>(y - gLastY);
+  gLastX = x;
+  gLastY = y;
+  if (gLeft && s.mouseMovesLight) {
+    PointLight l;
+    l.position = glm::vec3(s.light.pos.x, s.light.pos.y, s.light.pos.z);
+    orbitLight(l, dx, dy);
+    g3x_SetLightCartesian(G3Xpoint{l.position.x, l.position.y, l.position.z});
+  } else if (gLeft) {
+    // 6e: θ = θ0 − 0.005·dx, φ = φ0 + 0.005·dy about the target.
+    Orbit o{static_cast<float>(s.cam.theta), static_cast<float>(s.cam.phi), static_cast<float>(s.cam.dist)};
+    o.drag(dx, dy);
+    g3x_SetCameraSpheric3(o.theta, o.phi, s.cam.dist);
+  } else if (gMiddle) {
+    Camera c = s.camera();
+    panCamera(c, dx, dy, s.height);
+    *s.cam.pos = G3Xpoint{c.position.x, c.position.y, c.position.z};
+    *s.cam.tar = G3Xpoint{c.target.x, c.target.y, c.target.z};
+  }
+}
+
+void onScroll(GLFWwindow*, double, double dy) {
+  if (ImGui::GetIO().WantCaptureMouse) return;
+  State& s = state();
+  if (s.mouseMovesLight) {
+    const double k = std::pow(kWheelZoomFactor, dy);
+    g3x_SetLightPosition(s.light.pos.x * k, s.light.pos.y * k, s.light.pos.z * k);
+    return;
+  }
+  g3x_SetCameraDist(s.cam.dist * std::pow(kWheelZoomFactor, dy));  // 6e: ×/÷ 1.05
+}
+
+// The controls as widgets in a strip at the right of the drawing area.
+void drawControls(int windowWidth, int windowHeight) {
+  State& s = state();
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.width), 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(windowWidth - s.width), static_cast<float>(windowHeight)));
+  ImGui::Begin("controls", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  for (std::size_t i = 0; i < s.controls.size(); ++i) {
+    Control& c = s.controls[i];
+    ImGui::PushID(static_cast<int>(i));
+    switch (c.kind) {
+      case Control::Kind::ScrollH:
+      case Control::Kind::ScrollV:
+        if (c.d) {
+          ImGui::SliderScalar(c.name.c_str(), ImGuiDataType_Double, c.d, &c.min, &c.max, "%.3f");
+        } else {
+          int lo = static_cast<int>(c.min), hi = static_cast<int>(c.max);
+          ImGui::SliderInt(c.name.c_str(), c.i, lo, hi);
+        }
+        break;
+      case Control::Kind::Switch: ImGui::Checkbox(c.name.c_str(), c.flag); break;
+      case Control::Kind::Button:
+        if (ImGui::Button(c.name.c_str())) s.pressedButton = static_cast<int>(i);
+        break;
+      case Control::Kind::PopUp:
+        if (ImGui::Button(c.name.c_str())) c.action();
+        break;
+    }
+    if (!c.info.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.info.c_str());
+    ImGui::PopID();
+  }
+  ImGui::TextDisabled("%s", s.courseModel ? "course model (Ctrl+m)" : "OpenGL's model (Ctrl+m)");
+  ImGui::End();
+}
+
+int runHeadless(const char* out) {
+  State& s = state();
+  const char* f = std::getenv("G3X_FRAMES");
+  const int frames = f && *f ? std::atoi(f) : 1;
+  if (frames <= 0) {
+    warn(std::string("G3X_FRAMES must be a positive integer, got \"") + f + "\"");
+    return 1;
+  }
+  try {
+    auto context = gl::createHeadlessContext(gl::Profile::Compatibility);
+    GLuint fbo = 0, color = 0, depth = 0;
+    glGenFramebuffers(1, &fbo);
+    glGenRenderbuffers(1, &color);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, s.width, s.height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, s.width, s.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw gl::GlError("cannot create the drawing area");
+    initialState();
+    if (s.init) s.init();
+    if (s.ctrl) s.ctrl();
+    for (int i = 0; i < frames; ++i) {  // N times anim + draw
+      if (s.anim) s.anim();
+      drawFrame();
+    }
+    glFinish();
+    writePng(readDrawingArea(), out);
+    if (s.exit) s.exit();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteRenderbuffers(1, &color);
+    glDeleteRenderbuffers(1, &depth);
+    return 0;
+  } catch (const std::exception& e) {
+    warn(e.what());
+    return 1;
+  }
+}
+
+int runWindow() {
+  State& s = state();
+  const char* display = std::getenv("DISPLAY");
+  if ((!display || !*display) && !std::getenv("WAYLAND_DISPLAY")) {
+    warn("no display (DISPLAY is not set); run headless with G3X_SNAPSHOT=out.png");
+    return 1;
+  }
+  if (!glfwInit()) {
+    warn("cannot open the display; run headless with G3X_SNAPSHOT=out.png");
+    return 1;
+  }
+  const bool panel = !s.controls.empty();
+  glfwDefaultWindowHints();  // a compatibility context: OpenGL 1.x calls work
+  gWindow = glfwCreateWindow(s.width + (panel ? kPanelWidth : 0), s.height, s.name.c_str(), nullptr, nullptr);
+  if (!gWindow) {
+    glfwTerminate();
+    warn("cannot create an OpenGL window");
+    return 1;
+  }
+  glfwMakeContextCurrent(gWindow);
+  glfwSwapInterval(1);
+  glfwSetKeyCallback(gWindow, onKey);
+  glfwSetCharCallback(gWindow, onChar);
+  glfwSetMouseButtonCallback(gWindow, onButton);
+  glfwSetCursorPosCallback(gWindow, onCursor);
+  glfwSetScrollCallback(gWindow, onScroll);
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui_ImplGlfw_InitForOpenGL(gWindow, true);
+  ImGui_ImplOpenGL2_Init();
+  initialState();
+  if (s.init) s.init();
+  if (s.ctrl) s.ctrl();
+  bool wasFull = false;
+  int wx = 0, wy = 0, ww = 0, wh = 0;
+  while (!glfwWindowShouldClose(gWindow) && !s.quit) {
+    glfwPollEvents();
+    if (s.fullscreen != wasFull) {
+      if (s.fullscreen) {
+        glfwGetWindowPos(gWindow, &wx, &wy);
+        glfwGetWindowSize(gWindow, &ww, &wh);
+        if (GLFWmonitor* m = glfwGetPrimaryMonitor()) {
+          const GLFWvidmode* mode = glfwGetVideoMode(m);
+          glfwSetWindowMonitor(gWindow, m, 0, 0, mode->width, mode->height, mode->refreshRate);
+        }
+      } else {
+        glfwSetWindowMonitor(gWindow, nullptr, wx, wy, ww, wh, 0);
+      }
+      wasFull = s.fullscreen;
+    }
+    if (s.running && s.anim)
+      for (int k = 0; k < std::max(1, s.refreshFreq); ++k) s.anim();
+    int fbW = 0, fbH = 0;
+    glfwGetFramebufferSize(gWindow, &fbW, &fbH);
+    glViewport(0, 0, fbW, fbH);
+    glClearColor(0.75f, 0.80f, 0.85f, 1.0f);  // libg3x's panel colour
+    glClear(GL_COLOR_BUFFER_BIT);
+    drawFrame();
+    if (panel) {
+      ImGui_ImplOpenGL2_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      drawControls(fbW, fbH);
+      ImGui::Render();
+      glViewport(0, 0, fbW, fbH);
+      ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    }
+    glfwSwapBuffers(gWindow);
+  }
+  if (s.exit) s.exit();
+  ImGui_ImplOpenGL2_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(gWindow);
+  gWindow = nullptr;
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace
+}  // namespace illum::g3x
+
+using illum::g3x::state;
+
+extern "C" {
+
+void g3x_InitWindow(char* windname, int w, int h) {
+  illum::g3x::State& s = state();
+  if (s.started) {
+    illum::g3x::warn("g3x_InitWindow: called after g3x_MainStart (ignored)");
+    return;
+  }
+  s.name = windname && *windname ? windname : "g3x";
+  const auto slash = s.name.find_last_of('/');  // programs pass *argv
+  if (slash != std::string::npos) s.name = s.name.substr(slash + 1);
+  if (w <= 0 || h <= 0) {
+    illum::g3x::warn("g3x_InitWindow: the window size must be positive; 512x512 used");
+    w = h = 512;
+  }
+  s.width = w;
+  s.height = h;
+  illum::g3x::defaults(s);
+  s.initialised = true;
+}
+
+void g3x_SetInitFunction(void (*f)(void)) { illum::g3x::setCallback(state().init, f, "g3x_SetInitFunction"); }
+void g3x_SetCtrlFunction(void (*f)(void)) { illum::g3x::setCallback(state().ctrl, f, "g3x_SetCtrlFunction"); }
+void g3x_SetEvtsFunction(void (*f)(void)) { illum::g3x::setCallback(state().evts, f, "g3x_SetEvtsFunction"); }
+void g3x_SetDrawFunction(void (*f)(void)) { illum::g3x::setCallback(state().draw, f, "g3x_SetDrawFunction"); }
+void g3x_SetAnimFunction(void (*f)(void)) { illum::g3x::setCallback(state().anim, f, "g3x_SetAnimFunction"); }
+void g3x_SetExitFunction(void (*f)(void)) { illum::g3x::setCallback(state().exit, f, "g3x_SetExitFunction"); }
+
+int g3x_MainStart(void) {
+  illum::g3x::State& s = state();
+  if (s.started) {
+    illum::g3x::warn("g3x_MainStart: called twice (ignored)");
+    return 1;
+  }
+  if (!s.initialised) {
+    illum::g3x::warn("g3x_MainStart: g3x_InitWindow was not called; a 512x512 window is used");
+    illum::g3x::defaults(s);
+    s.initialised = true;
+  }
+  if (!s.draw) illum::g3x::warn("g3x_MainStart: no draw function set");
+  s.started = true;
+  if (const char* m = std::getenv("G3X_MODEL")) {
+    if (std::strcmp(m, "course") == 0) s.courseModel = true;
+    else if (*m && std::strcmp(m, "opengl") != 0)
+      illum::g3x::warn(std::string("G3X_MODEL must be \"course\" or \"opengl\", got \"") + m + "\"; opengl used");
+  }
+  const char* snap = std::getenv("G3X_SNAPSHOT");
+  if (snap && *snap) return illum::g3x::runHeadless(snap);
+  return illum::g3x::runWindow();
+}
+
+void g3x_Quit(void) {
+  illum::g3x::State& s = state();
+  if (s.started && illum::g3x::gWindow) {
+    s.quit = true;  // the loop ends, runs the exit function and closes the window
+    return;
+  }
+  if (s.exit) s.exit();
+  std::exit(0);
+}
+
+void g3x_SetRefreshFreq(int F) {
+  state().refreshFreq = F > 0 ? F : 1;
+  state().running = true;  // libg3x installs its idle function here
+}
+
+void g3x_SetBkgCol(double bkg) { state().bkg = bkg < 0 ? 0 : bkg > 1 ? 1 : bkg; }
+double g3x_GetBkgCol(void) { return state().bkg; }
+void g3x_SetBkGdCol(double bkg) { g3x_SetBkgCol(bkg); }
+double g3x_GetBkGdCol(void) { return g3x_GetBkgCol(); }
+int g3x_GetPixWidth(void) { return state().width; }
+int g3x_GetPixHeight(void) { return state().height; }
+void g3x_AutoSnap_png(void) { illum::g3x::snapshot("png"); }
+void g3x_AutoSnap_jpg(void) { illum::g3x::snapshot("jpg"); }
+
+}  // extern "C"
