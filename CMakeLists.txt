@@ -86,7 +86,7 @@ target_include_directories(illum_g3x PUBLIC
 target_compile_definitions(illum_g3x PRIVATE G3X_NO_GL_WRAPPERS)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-target_link_libraries(illum_g3x PUBLIC OpenGL::GL PRIVATE illum::gl PkgConfig::EPOXY PkgConfig::IMGUI glfw)
+target_link_libraries(illum_g3x PUBLIC OpenGL::GL OpenGL::GLU m PRIVATE illum::gl PkgConfig::EPOXY PkgConfig::IMGUI glfw)
 configure_file(${CMAKE_SOURCE_DIR}/cmake/g3x.pc.in ${CMAKE_BINARY_DIR}/g3x.pc @ONLY)
 
 # --- the command line, with the viewer (GLFW + Dear ImGui; ImGui stays out of the library) ---

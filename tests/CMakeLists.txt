@@ -24,7 +24,7 @@ foreach(binary illum_tests illum_gl_tests)
     add_executable(${binary} ${ILLUM_GL_TEST_SOURCES})
     target_link_libraries(${binary} PRIVATE PkgConfig::EPOXY)
   endif()
-  target_link_libraries(${binary} PRIVATE illum::core illum::gl GTest::gtest GTest::gtest_main)
+  target_link_libraries(${binary} PRIVATE illum::core illum::gl illum::g3x GTest::gtest GTest::gtest_main)
   target_include_directories(${binary} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${binary} PRIVATE
     ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -45,3 +45,12 @@ foreach(script ${ILLUM_CLI_TESTS})
     set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
   endif()
 endforeach()
+
+# A libg3x program built the CMake way (target_link_libraries(prog illum::g3x)), run headless.
+add_executable(g3x_sphere_cmake ${CMAKE_CURRENT_SOURCE_DIR}/g3x/programs/sphere.c)
+set_target_properties(g3x_sphere_cmake PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(g3x_sphere_cmake PRIVATE illum::g3x)
+add_test(NAME g3x.cmake_build_runs_headless
+         COMMAND ${CMAKE_COMMAND} -E env G3X_SNAPSHOT=${CMAKE_BINARY_DIR}/test-tmp/g3x-cmake.png
+                 $<TARGET_FILE:g3x_sphere_cmake>)
+set_tests_properties(g3x.cmake_build_runs_headless PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})

@@ -69,7 +69,10 @@ void g3x_SetIndexColor(G3Xcolor* map, int idx, G3Xcolor col);
  * cyan, blue, magenta, black); intensity suffix none/a/b/c/d = 100/75/50/25/12.5 % of each RGB
  * channel; alpha suffix none/_a/_b/_c = alpha 0/0.75/0.50/0.25 (libg3x: "TRANSPARENCE"
  * 0/0.25/0.50/0.75). Example: G3Xra = (.75, 0, 0, 0), G3Xgd = (0, .125, 0, 0), G3Xr_a =
- * (1, 0, 0, .75). */
+ * (1, 0, 0, .75). In C they are compound literals, as in libg3x: fine in any expression and in
+ * local initialisers; a file-scope static initialiser (static G3Xcolor c = G3Xr;) is a GCC/Clang
+ * extension (a -pedantic warning), as with libg3x itself. */
+/* clang-format off */
 #ifndef G3X_RGBA_
 #ifdef __cplusplus
 #define G3X_RGBA_(r, g, b, a) G3Xcolor{r, g, b, a}
@@ -77,6 +80,7 @@ void g3x_SetIndexColor(G3Xcolor* map, int idx, G3Xcolor col);
 #define G3X_RGBA_(r, g, b, a) (G3Xcolor){r, g, b, a}
 #endif
 #endif
+/* clang-format on */
 
 /* alpha 0.00 (the base colours: libg3x alpha 0) */
 /*   intensity 100 % of each channel */

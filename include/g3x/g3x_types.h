@@ -28,6 +28,9 @@
 #define SQR(a) ((a) * (a))
 #endif
 
+/* MIN and MAX keep <sys/param.h>'s exact spelling, so that its definitions are benign
+ * redefinitions (the spacing inside a macro body counts). */
+/* clang-format off */
 /* smaller of a and b (same body as <sys/param.h>, so both headers can be included) */
 #ifndef MIN
 #define MIN(a,b) (((a)<(b))?(a):(b))
@@ -37,6 +40,7 @@
 #ifndef MAX
 #define MAX(a,b) (((a)>(b))?(a):(b))
 #endif
+/* clang-format on */
 
 /* smallest of a, b, c */
 #ifndef MIN3

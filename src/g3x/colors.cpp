@@ -28,15 +28,9 @@ G3Xcolor hsvToRgb(float h, float s, float v, float a) {
   const double p = v * (1.0 - s);
   const double q = v * (1.0 - s * f);
   const double t = v * (1.0 - s * (1.0 - f));
-  double r, g, b;
-  switch (sector) {
-    case 0: r = v, g = t, b = p; break;  // red -> yellow
-    case 1: r = q, g = v, b = p; break;  // yellow -> green
-    case 2: r = p, g = v, b = t; break;  // green -> cyan
-    case 3: r = p, g = q, b = v; break;  // cyan -> blue
-    case 4: r = t, g = p, b = v; break;  // blue -> magenta
-    default: r = v, g = p, b = q; break; // magenta -> red
-  }
+  // The six sectors: red -> yellow -> green -> cyan -> blue -> magenta -> red.
+  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
+  const double r = rgb[sector][0], g = rgb[sector][1], b = rgb[sector][2];
   return rgba(static_cast<float>(r), static_cast<float>(g), static_cast<float>(b), a);
 }
 
@@ -56,9 +50,7 @@ G3Xcolor g3x_mapvect4(G3Xcolor c, G3Xcolor m) {
 
 G3Xcolor g3x_Color_NegRGB(G3Xcolor c) { return rgba(1.f - c.r, 1.f - c.g, 1.f - c.b, c.a); }
 
-G3Xcolor g3x_Color_NegRGBA(G3Xcolor c) {
-  return rgba(1.f - c.r, 1.f - c.g, 1.f - c.b, 1.f - c.a);
-}
+G3Xcolor g3x_Color_NegRGBA(G3Xcolor c) { return rgba(1.f - c.r, 1.f - c.g, 1.f - c.b, 1.f - c.a); }
 
 double g3x_ColorDist(G3Xcolor c1, G3Xcolor c2) {
   const double dr = std::fabs(static_cast<double>(c1.r) - c2.r);

@@ -7,9 +7,8 @@
 
 namespace {
 
-// Element (row i, column j) of a column-major matrix.
+// Element (row i, column j) of a column-major matrix (the functions take matrices by value).
 inline double& at(G3Xhmat& M, int i, int j) { return M.m[4 * j + i]; }
-inline double at(const G3Xhmat& M, int i, int j) { return M.m[4 * j + i]; }
 
 G3Xhmat zero() {
   G3Xhmat M;

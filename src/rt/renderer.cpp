@@ -55,7 +55,9 @@ struct Rng {
 
 // The visible fraction of each light from P (1 or 0 for a point light, the fraction of
 // unoccluded stratified samples on the disc a spherical light shows to P otherwise).
-void lightVisibility(const Frame& f, glm::vec3 P, glm::vec3 Ng, Rng& rng, float* vis) {
+// N is the shading normal: a light below its horizon contributes no diffuse or specular
+// term in any model, so no shadow ray is traced towards it.
+void lightVisibility(const Frame& f, glm::vec3 P, glm::vec3 N, glm::vec3 Ng, Rng& rng, float* vis) {
   const std::vector<PointLight>& lights = f.scene.lights;
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const PointLight& L = lights[i];
@@ -64,6 +66,10 @@ void lightVisibility(const Frame& f, glm::vec3 P, glm::vec3 Ng, Rng& rng, float*
     const float dist = glm::length(toL);
     if (dist <= 0.0f) {
       vis[i] = 1.0f;
+      continue;
+    }
+    if (glm::dot(N, toL) <= -L.radius) {
+      vis[i] = 0.0f;
       continue;
     }
     const glm::vec3 w = toL / dist;
@@ -145,7 +151,7 @@ glm::vec3 shadeHit(const Frame& f, const Ray& ray, const rt::SurfaceHit& hit, in
       heapVis.resize(f.scene.lights.size());
       vis = heapVis.data();
     }
-    lightVisibility(f, hit.position, hit.geometricNormal, rng, vis);
+    lightVisibility(f, hit.position, N, hit.geometricNormal, rng, vis);
     color = shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights, vis);
   } else {
     color = shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights);

@@ -343,7 +343,7 @@ TEST(G3xTransfo, InvertRoundTrip) {
   G3Xhmat Pm = g3x_Homothetie3d(0, 0, 0);
   Pm.m[a01] = 1, Pm.m[a12] = 1, Pm.m[a20] = 1;
   ASSERT_TRUE(g3x_Mat_Invert(Pm, &Mi));
-  expectMat(Mi, g3x_FormatGLmat(Pm));  // orthogonal: inverse = transpose
+  expectMat(Mi, g3x_FormatGLmat(Pm));       // orthogonal: inverse = transpose
   EXPECT_TRUE(g3x_Mat_Invert(M, nullptr));  // only the test
 }
 
@@ -442,26 +442,26 @@ TEST(G3xColors, NamedColours) {
 TEST(G3xColors, Arithmetic) {
   const G3Xcolor c = {0.2f, 0.4f, 0.8f, 0.5f}, m = {0.5f, 0.25f, 1.0f, 0.5f};
   expectColor(g3x_mapscal4(c, 0.5f), 0.1f, 0.2f, 0.4f, 0.5f);  // alpha kept
-  expectColor(g3x_mapscal4(G3Xo, 2.0f), 2, 1, 0, 0);            // no clamping
+  expectColor(g3x_mapscal4(G3Xo, 2.0f), 2, 1, 0, 0);           // no clamping
   expectColor(g3x_mapvect4(c, m), 0.1f, 0.1f, 0.8f, 0.25f);
   expectColor(g3x_Color_NegRGB(c), 0.8f, 0.6f, 0.2f, 0.5f);
   expectColor(g3x_Color_NegRGB(G3Xr_a), 0, 1, 1, 0.75f);
   expectColor(g3x_Color_NegRGBA(G3Xr_a), 0, 1, 1, 0.25f);
-  EXPECT_NEAR(g3x_ColorDist(c, m), 0.3, 1e-6);   // |0.2-0.5| is the largest
+  EXPECT_NEAR(g3x_ColorDist(c, m), 0.3, 1e-6);           // |0.2-0.5| is the largest
   EXPECT_NEAR(g3x_ColorDist(G3Xr, G3Xr_a), 0.75, 1e-6);  // alpha counts
   EXPECT_NEAR(g3x_ColorDist(G3Xw, G3Xk), 1.0, 1e-6);
   EXPECT_EQ(g3x_ColorDist(G3Xo, G3Xo), 0.0);
 }
 
 TEST(G3xColors, KnownHues) {
-  expectColor(g3x_hsva_rgba_4f(0.f, 1, 1, 0.3f), 1, 0, 0, 0.3f);       // red
-  expectColor(g3x_hsva_rgba_4f(1.f / 6, 1, 1, 0), 1, 1, 0, 0);         // yellow
-  expectColor(g3x_hsva_rgba_4f(1.f / 3, 1, 1, 0), 0, 1, 0, 0);         // green
-  expectColor(g3x_hsva_rgba_4f(0.5f, 1, 1, 0), 0, 1, 1, 0);            // cyan
-  expectColor(g3x_hsva_rgba_4f(2.f / 3, 1, 1, 0), 0, 0, 1, 0);         // blue
-  expectColor(g3x_hsva_rgba_4f(5.f / 6, 1, 1, 0), 1, 0, 1, 0);         // magenta
-  expectColor(g3x_hsva_rgba_4f(1.f, 1, 1, 0), 1, 0, 0, 0);             // red again
-  expectColor(g3x_hsva_rgba_4f(1.f / 12, 1, 1, 0), 1, 0.5f, 0, 0);     // orange
+  expectColor(g3x_hsva_rgba_4f(0.f, 1, 1, 0.3f), 1, 0, 0, 0.3f);    // red
+  expectColor(g3x_hsva_rgba_4f(1.f / 6, 1, 1, 0), 1, 1, 0, 0);      // yellow
+  expectColor(g3x_hsva_rgba_4f(1.f / 3, 1, 1, 0), 0, 1, 0, 0);      // green
+  expectColor(g3x_hsva_rgba_4f(0.5f, 1, 1, 0), 0, 1, 1, 0);         // cyan
+  expectColor(g3x_hsva_rgba_4f(2.f / 3, 1, 1, 0), 0, 0, 1, 0);      // blue
+  expectColor(g3x_hsva_rgba_4f(5.f / 6, 1, 1, 0), 1, 0, 1, 0);      // magenta
+  expectColor(g3x_hsva_rgba_4f(1.f, 1, 1, 0), 1, 0, 0, 0);          // red again
+  expectColor(g3x_hsva_rgba_4f(1.f / 12, 1, 1, 0), 1, 0.5f, 0, 0);  // orange
   expectColor(g3x_hsva_rgba_4f(0.25f, 0.5f, 0.8f, 1), 0.6f, 0.8f, 0.4f, 1);
   expectColor(g3x_hsva_rgba_4f(0.7f, 0, 0.4f, 1), 0.4f, 0.4f, 0.4f, 1);  // s = 0: grey
   expectColor(g3x_hsva_rgba_4f(0.7f, 1, 0, 1), 0, 0, 0, 1);              // v = 0: black
