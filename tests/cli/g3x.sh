@@ -17,6 +17,11 @@ for std in c99 c11; do
 done
 c++ -std=c++17 -Wall -Wextra -Werror "$progs/sphere_cpp.cpp" $flags -o sphere_cpp || { echo "FAIL: sphere_cpp.cpp as C++"; fail=1; }
 cc -std=c99 "$progs/misuse.c" $flags -o misuse || { echo "FAIL: misuse.c"; fail=1; }
+# Every declared function and macro of the math and colour headers, as C99 and C11.
+for std in c99 c11; do
+  cc -std=$std -Wall -Wextra -Werror -c "$src/tests/g3x/c_api_check.c" $flags -o c_api_$std.o \
+    || { echo "FAIL: c_api_check.c as $std"; fail=1; }
+done
 [ $fail = 0 ] || exit 1
 
 # Headless pictures, the window's size.
