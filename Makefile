@@ -10,7 +10,8 @@ JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 PACKAGES = cmake make g++ pkg-config python3 \
   libglm-dev libembree-dev libtbb-dev libassimp-dev libcli11-dev \
   libstb-dev zlib1g-dev libgtest-dev libbenchmark-dev fonts-dejavu-core \
-  libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev \
+  libepoxy-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri \
+  libglfw3-dev libimgui-dev \
   xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine
 
 .PHONY: all deps build demo test asan bench clean
