@@ -7,7 +7,8 @@ include(GoogleTest)
 
 file(GLOB_RECURSE ILLUM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 file(GLOB_RECURSE ILLUM_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parity/*_test.cpp)
-list(REMOVE_ITEM ILLUM_TEST_SOURCES ${ILLUM_GL_TEST_SOURCES})
+file(GLOB_RECURSE ILLUM_G3X_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/g3x/*_test.cpp)
+list(REMOVE_ITEM ILLUM_TEST_SOURCES ${ILLUM_GL_TEST_SOURCES} ${ILLUM_G3X_TEST_SOURCES})
 
 # Mesa's llvmpipe keeps a few allocations of its JIT threads for the life of the process; under
 # the sanitizers, leak checking is off for the processes that create a GL context (memory
@@ -24,13 +25,18 @@ foreach(binary illum_tests illum_gl_tests)
     add_executable(${binary} ${ILLUM_GL_TEST_SOURCES})
     target_link_libraries(${binary} PRIVATE PkgConfig::EPOXY)
   endif()
-  target_link_libraries(${binary} PRIVATE illum::core illum::gl illum::g3x GTest::gtest GTest::gtest_main)
+  target_link_libraries(${binary} PRIVATE illum::core illum::gl GTest::gtest GTest::gtest_main)
   target_include_directories(${binary} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${binary} PRIVATE
     ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     ILLUM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
 endforeach()
 gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The libg3x layer's own tests link libg3x.so only (it contains the other libraries).
+add_executable(g3x_tests ${ILLUM_G3X_TEST_SOURCES})
+target_link_libraries(g3x_tests PRIVATE illum::g3x GTest::gtest GTest::gtest_main)
+gtest_discover_tests(g3x_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
 
 file(GLOB ILLUM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

@@ -70,5 +70,55 @@ G3X_SNAPSHOT=x.png G3X_FRAMES=zero ./sphere_c99 2>err.txt && { echo "FAIL: bad G
 grep -q G3X_FRAMES err.txt || { echo "FAIL: G3X_FRAMES message"; fail=1; }
 env -u DISPLAY -u WAYLAND_DISPLAY ./sphere_c99 2>err.txt && { echo "FAIL: ran without a display"; fail=1; }
 grep -q "G3X_SNAPSHOT" err.txt || { echo "FAIL: the no-display message should suggest G3X_SNAPSHOT"; cat err.txt; fail=1; }
+
+# The window under Xvfb: libg3x's mouse and keys, a key action, a snapshot, ESC runs exit().
+if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
+  cc -std=c99 "$progs/interactive.c" $flags -o interactive || { echo "FAIL: interactive.c"; exit 1; }
+  for n in $(seq 131 170); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] || { disp=$n; break; }; done
+  Xvfb :$disp -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
+  xvfb=$!
+  trap 'kill $xvfb 2>/dev/null' EXIT
+  for i in $(seq 50); do [ -e /tmp/.X11-unix/X$disp ] && break; sleep 0.1; done
+  DISPLAY=:$disp ./interactive >state.txt 2>win.log &
+  prog=$!
+  wid=""
+  for i in $(seq 100); do wid=$(DISPLAY=:$disp xdotool search --name "^interactive$" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
+  if [ -z "$wid" ]; then echo "FAIL: the g3x window did not appear"; cat win.log; fail=1; kill $prog 2>/dev/null; else
+    sleep 0.5
+    export DISPLAY=:$disp
+    xdotool mousemove --window $wid 200 150; sleep 0.2
+    xdotool mousedown 1; sleep 0.1
+    for k in 1 2 3 4; do xdotool mousemove --window $wid $((200 + 10*k)) $((150 - 10*k)); sleep 0.05; done
+    xdotool mouseup 1; sleep 0.2                       # drag (+40, −40): θ −0.2, φ −0.2
+    xdotool click 5; sleep 0.1                         # wheel down: dist ÷ 1.05
+    xdotool key X; xdotool key X; xdotool key z; sleep 0.1   # light +0.25 x, −0.125 z
+    xdotool key n; xdotool key n; xdotool key n; sleep 0.1   # the key action, 3 times
+    xdotool key ctrl+w; xdotool key ctrl+p; sleep 0.5
+    xdotool key Escape
+    for i in $(seq 50); do kill -0 $prog 2>/dev/null || break; sleep 0.1; done
+    kill -0 $prog 2>/dev/null && { echo "FAIL: ESC did not quit"; kill $prog; fail=1; }
+    wait $prog
+    unset DISPLAY
+    python3 - state.txt <<'PY' || fail=1
+import math, sys
+vals = {}
+for line in open(sys.argv[1]):
+    w = line.split()
+    for i in range(0, len(w) - 1, 2): vals[w[i]] = w[i + 1]
+    if w and w[0] == "light": vals["light"] = [float(x) for x in w[1:4]]
+bad = []
+near = lambda a, b: abs(float(a) - b) < 1e-3
+if not near(vals.get("theta", 0), 0.25 * math.pi - 0.2): bad.append("theta " + str(vals.get("theta")))
+if not near(vals.get("phi", 0), 0.25 * math.pi - 0.2): bad.append("phi " + str(vals.get("phi")))
+if not near(vals.get("dist", 0), 8.0 / 1.05): bad.append("dist " + str(vals.get("dist")))
+if vals.get("light") != [5.25, 5.0, 4.875]: bad.append("light %s" % vals.get("light"))
+if vals.get("bkg") != "1.000": bad.append("ctrl+w bkg " + str(vals.get("bkg")))
+if vals.get("presses") != "3": bad.append("key action presses " + str(vals.get("presses")))
+if bad: print("FAIL: window input: " + "; ".join(bad)); sys.exit(1)
+print("ok: drag, wheel, X/z, a key action, ctrl+w and ESC behave as libg3x's")
+PY
+    ls interactive-*.00.png >/dev/null 2>&1 || { echo "FAIL: ctrl+p snapshot <name>-YYMMDD-HHMM.NN.png"; ls; fail=1; }
+  fi
+fi
 [ $fail = 0 ] && echo "ok: libg3x programs build as C99, C11, C++ and run headless"
 exit $fail

@@ -1,0 +1,40 @@
+/* For the scripted window test: prints, at exit, what the mouse, keys and controls changed. */
+#include <g3x.h>
+
+static double level = 0.5;
+static int presses = 0;
+static bool flag = false;
+
+static void press(void) { ++presses; }
+static void init(void) {
+  g3x_SetPerspective(40., 100., 1.);
+  g3x_SetCameraSpheric(0.25 * PI, 0.25 * PI, 8.);
+  g3x_SetLightPosition(5., 5., 5.);
+}
+static void ctrl(void) {
+  g3x_CreateScrollv_d("level", &level, 0., 1., 1., "a level");
+  g3x_CreateSwitch("flag", &flag, "a flag");
+  g3x_SetKeyAction('n', press, "count presses");
+}
+static void draw(void) {
+  g3x_Material(G3Xg, .2, .6, .4, .5, 0.);
+  glutSolidSphere(1., 32, 16);
+}
+static void quit(void) {
+  G3Xcamera* c = g3x_GetCamera();
+  G3Xlight* l = g3x_GetLight();
+  printf("theta %.6f phi %.6f dist %.6f\n", c->theta, c->phi, c->dist);
+  printf("light %.6f %.6f %.6f\n", l->pos.x, l->pos.y, l->pos.z);
+  printf("bkg %.3f presses %d\n", g3x_GetBkgCol(), presses);
+  fflush(stdout);
+}
+
+int main(int argc, char** argv) {
+  (void)argc;
+  g3x_InitWindow(*argv, 400, 300);
+  g3x_SetInitFunction(init);
+  g3x_SetCtrlFunction(ctrl);
+  g3x_SetDrawFunction(draw);
+  g3x_SetExitFunction(quit);
+  return g3x_MainStart();
+}
