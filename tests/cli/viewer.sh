@@ -79,6 +79,22 @@ if s["background"] != [1.0, 1.0, 1.0]: bad.append("ctrl+w background %s" % s["ba
 if bad: print("FAIL: " + "; ".join(bad)); sys.exit(1)
 print("ok: drag, wheel, x/X y/Y z/Z, TAB, ctrl+r, ctrl+w, ? behave as libg3x's")
 PY
+# 3. The scene file reloads when it changes on disk (the light moves in the file).
+cat > live.json <<'JSON'
+{"lights": [{"position": [5, 5, 5]}], "objects": [{"shape": "sphere"}]}
+JSON
+"$illum" view live.json --width 200 --height 150 --print-state >live-state.json 2>live.log &
+viewer=$!
+for i in $(seq 100); do wid=$(xdotool search --name "illum view - live" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
+sleep 0.8
+cat > live.json <<'JSON'
+{"lights": [{"position": [1, 2, 3]}], "objects": [{"shape": "sphere"}]}
+JSON
+sleep 1.5
+xdotool mousemove --window "$wid" 50 50; sleep 0.2; xdotool key ctrl+q; sleep 0.5; kill $viewer 2>/dev/null
+wait $viewer
+python3 -c "import json,sys; s=json.load(open('live-state.json')); sys.exit(0 if s['lights']==[[1.0,2.0,3.0]] else 1)" \
+  && echo "ok: the scene reloads when its file changes" || { echo "FAIL: reload"; cat live-state.json; fail=1; }
 ls primitives-*.00.png >/dev/null 2>&1 && echo "ok: ctrl+p wrote $(ls primitives-*.png)" \
   || { echo "FAIL: ctrl+p snapshot named <name>-YYMMDD-HHMM.NN.png"; ls; fail=1; }
 exit $fail
