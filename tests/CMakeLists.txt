@@ -45,7 +45,8 @@ foreach(script ${ILLUM_CLI_TESTS})
   add_test(NAME cli.${name}
            COMMAND bash ${script} $<TARGET_FILE:illum> ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/test-tmp/cli-${name})
-  if(name STREQUAL "viewer")
+  # The scripts whose processes create GL contexts (see ILLUM_GL_TEST_PROPERTIES).
+  if(name STREQUAL "viewer" OR name STREQUAL "examples" OR name STREQUAL "g3x")
     set_tests_properties(cli.${name} PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
   else()
     set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)

@@ -10,6 +10,9 @@ build=$(dirname "$illum")
 rm -rf "$tmp" && mkdir -p "$tmp" && cd "$tmp"
 fail=0
 flags=$(PKG_CONFIG_PATH="$build" pkg-config --cflags --libs g3x) || { echo "FAIL: pkg-config g3x"; exit 1; }
+# In the sanitizer build libg3x.so is instrumented: the programs must be too (the ASan runtime
+# has to come first in the process).
+if ldd "$build/libg3x.so" 2>/dev/null | grep -q libasan; then flags="$flags -fsanitize=address,undefined"; fi
 progs="$src/tests/g3x/programs"
 for std in c99 c11; do
   cc -std=$std -Wall -Wextra -Werror "$progs/sphere.c" $flags -o sphere_$std || { echo "FAIL: sphere.c as $std"; fail=1; }
