@@ -43,6 +43,17 @@ std::string oneLine(const std::string& log) {
   return first;
 }
 
+// The info log of a shader or a program (getiv/getLog: glGetShaderiv/glGetShaderInfoLog or
+// the program versions), on one line.
+template <class GetIv, class GetLog>
+std::string infoLog(GLuint object, GetIv getiv, GetLog getLog) {
+  GLint len = 0;
+  getiv(object, GL_INFO_LOG_LENGTH, &len);
+  std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
+  getLog(object, len, nullptr, log.data());
+  return oneLine(log.data());
+}
+
 GLuint compile(const std::string& name, GLenum type, const std::string& src) {
   GLuint s = glCreateShader(type);
   const char* p = src.c_str();
@@ -51,13 +62,10 @@ GLuint compile(const std::string& name, GLenum type, const std::string& src) {
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    GLint len = 0;
-    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-    std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
-    glGetShaderInfoLog(s, len, nullptr, log.data());
+    const std::string log = infoLog(s, glGetShaderiv, glGetShaderInfoLog);
     glDeleteShader(s);
     throw GlError("shader \"" + name + "\" (" + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                  ") does not compile: " + oneLine(log.data()));
+                  ") does not compile: " + log);
   }
   return s;
 }
@@ -82,12 +90,9 @@ GLuint buildProgram(const std::string& name, const std::string& vertex, const st
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
   if (!ok) {
-    GLint len = 0;
-    glGetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
-    std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
-    glGetProgramInfoLog(p, len, nullptr, log.data());
+    const std::string log = infoLog(p, glGetProgramiv, glGetProgramInfoLog);
     glDeleteProgram(p);
-    throw GlError("shader \"" + name + "\" does not link: " + oneLine(log.data()));
+    throw GlError("shader \"" + name + "\" does not link: " + log);
   }
   return p;
 }
