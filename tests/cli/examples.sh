@@ -8,7 +8,7 @@ bin=$(dirname "$illum")/examples
 fail=0
 for exe in "$bin"/example_*; do
   name=$(basename "$exe"); name=${name#example_}
-  ILLUM_SNAPSHOT="$name.png" ILLUM_FRAMES=2 "$exe" || { echo "FAIL: $name exits non-zero"; fail=1; }
+  ILLUM_SNAPSHOT="$name.png" ILLUM_FRAMES=2 G3X_SNAPSHOT="$name.png" "$exe" || { echo "FAIL: $name exits non-zero"; fail=1; }
   [ -s "$name.png" ] || { echo "FAIL: $name wrote no picture"; fail=1; }
 done
 ILLUM_SNAPSHOT=x.png ILLUM_FRAMES=abc "$bin/example_01_ambient" 2>err.txt && { echo "FAIL: bad ILLUM_FRAMES accepted"; fail=1; }
