@@ -117,4 +117,75 @@ bool g3x_SetKeyAction(char key, void (*action)(void), const char* info) {
   return true;
 }
 
+bool g3x_SetSpecialKeyAction(int key, void (*action)(void), const char* info) {
+  const std::string k = "special key " + std::to_string(key);
+  if (!action) {
+    illum::g3x::warn("g3x_SetSpecialKeyAction: NULL action for " + k);
+    return false;
+  }
+  const bool arrows = key >= GLUT_KEY_LEFT && key <= GLUT_KEY_PAGE_DOWN;
+  if (key == GLUT_KEY_F11 || key == GLUT_KEY_F12 || (arrows && !state().parameters.empty())) {
+    illum::g3x::warn("g3x_SetSpecialKeyAction: " + k + " is reserved by g3x");
+    return false;
+  }
+  for (const auto& s : state().specialKeys)
+    if (s.key == key) {
+      illum::g3x::warn("g3x_SetSpecialKeyAction: " + k + " is already used (" + s.info + ")");
+      return false;
+    }
+  state().specialKeys.push_back({key, action, info ? info : ""});
+  return true;
+}
+
+static bool addParameter(const char* fn, double* d, int* i, const char* name, double step, double min,
+                         double max, char mode) {
+  if (!d && !i) {
+    illum::g3x::warn(std::string(fn) + ": NULL parameter (ignored)");
+    return false;
+  }
+  if (!(max > min) || (mode != '+' && mode != '*') || (mode == '*' && step <= 1.0) || (mode == '+' && step <= 0.0)) {
+    illum::g3x::warn(std::string(fn) + ": \"" + (name ? name : "?") +
+                     "\" needs min < max and mode '+' (step > 0) or '*' (step > 1) (ignored)");
+    return false;
+  }
+  illum::g3x::ControlParameter p;
+  p.name = name ? name : "";
+  p.d = d;
+  p.i = i;
+  p.step = step;
+  p.min = min;
+  p.max = max;
+  p.mode = mode;
+  state().parameters.push_back(p);
+  return true;
+}
+
+bool g3x_SetControlParameter_d(double* p, const char* name, double step, double min, double max, char mode) {
+  return addParameter("g3x_SetControlParameter_d", p, nullptr, name, step, min, max, mode);
+}
+
+bool g3x_SetControlParameter_i(int* p, const char* name, int step, int min, int max, char mode) {
+  return addParameter("g3x_SetControlParameter_i", nullptr, p, name, step, min, max, mode);
+}
+
+void g3x_ChangeControlParameter(int key) {
+  auto& s = state();
+  if (s.parameters.empty()) return;
+  if (key == GLUT_KEY_PAGE_UP) s.selectedParameter = (s.selectedParameter + 1) % s.parameters.size();
+  if (key == GLUT_KEY_PAGE_DOWN)
+    s.selectedParameter = (s.selectedParameter + s.parameters.size() - 1) % s.parameters.size();
+  illum::g3x::ControlParameter& p = s.parameters[s.selectedParameter];
+  double v = p.d ? *p.d : *p.i;
+  switch (key) {
+    case GLUT_KEY_LEFT: v = p.min; break;
+    case GLUT_KEY_RIGHT: v = p.max; break;
+    case GLUT_KEY_UP: v = p.mode == '+' ? v + p.step : v * p.step; break;
+    case GLUT_KEY_DOWN: v = p.mode == '+' ? v - p.step : v / p.step; break;
+    default: break;
+  }
+  v = v < p.min ? p.min : v > p.max ? p.max : v;
+  if (p.d) *p.d = v;
+  else *p.i = static_cast<int>(v < 0 ? v - 0.5 : v + 0.5);
+}
+
 }  // extern "C"

@@ -26,6 +26,20 @@ struct KeyAction {
   std::string info;
 };
 
+struct SpecialKey {
+  int key;
+  void (*action)(void);
+  std::string info;
+};
+
+struct ControlParameter {
+  std::string name;
+  double* d = nullptr;
+  int* i = nullptr;
+  double step, min, max;
+  char mode;
+};
+
 struct State {
   std::string name = "g3x";
   int width = 512, height = 512;  // the drawing area (libg3x's DFT_PIXWIDTH/HEIGHT)
@@ -52,6 +66,9 @@ struct State {
 
   std::vector<Control> controls;
   std::vector<KeyAction> keys;
+  std::vector<SpecialKey> specialKeys;
+  std::vector<ControlParameter> parameters;
+  std::size_t selectedParameter = 0;
   int pressedButton = -1;
   bool quit = false;
 

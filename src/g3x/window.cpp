@@ -195,6 +195,35 @@ void onKey(GLFWwindow* w, int key, int, int action, int mods) {
     }
     return;
   }
+  // GLFW's special keys as GLUT's codes: F11 full screen, F12 help (6e), the arrows and page
+  // keys for the control parameters (6d), the rest to the program's special-key actions.
+  int glut = 0;
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) glut = GLUT_KEY_F1 + (key - GLFW_KEY_F1);
+  switch (key) {
+    case GLFW_KEY_LEFT: glut = GLUT_KEY_LEFT; break;
+    case GLFW_KEY_UP: glut = GLUT_KEY_UP; break;
+    case GLFW_KEY_RIGHT: glut = GLUT_KEY_RIGHT; break;
+    case GLFW_KEY_DOWN: glut = GLUT_KEY_DOWN; break;
+    case GLFW_KEY_PAGE_UP: glut = GLUT_KEY_PAGE_UP; break;
+    case GLFW_KEY_PAGE_DOWN: glut = GLUT_KEY_PAGE_DOWN; break;
+    case GLFW_KEY_HOME: glut = GLUT_KEY_HOME; break;
+    case GLFW_KEY_END: glut = GLUT_KEY_END; break;
+    case GLFW_KEY_INSERT: glut = GLUT_KEY_INSERT; break;
+    default: break;
+  }
+  if (glut == GLUT_KEY_F11) { s.fullscreen = !s.fullscreen; return; }
+  if (glut == GLUT_KEY_F12) { s.help = !s.help; printHelp(); return; }
+  if (glut >= GLUT_KEY_LEFT && glut <= GLUT_KEY_PAGE_DOWN && !s.parameters.empty()) {
+    g3x_ChangeControlParameter(glut);
+    return;
+  }
+  if (glut) {
+    for (const SpecialKey& k : s.specialKeys)
+      if (k.key == glut) {
+        k.action();
+        return;
+      }
+  }
   if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
   else if (key == GLFW_KEY_TAB) s.fill = !s.fill;
   else if (key == GLFW_KEY_SPACE && s.anim) s.running = !s.running;
