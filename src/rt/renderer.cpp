@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <atomic>
 #include <limits>
+#include <optional>
 #include <glm/geometric.hpp>
 
 #include "embree_scene.h"
@@ -101,9 +102,6 @@ void lightVisibility(const Frame& f, glm::vec3 P, glm::vec3 N, glm::vec3 Ng, Rng
 
 glm::vec3 traceRay(const Frame& f, const Ray& ray, int depth, Rng& rng);
 
-// Colour at a hit: the model's local colour (with shadows when asked), plus
-// kr × (colour seen along the mirror direction) + kt × (colour seen along the refracted
-// direction) — Whitted's formula (SPEC §8).
 // The material and normal at a hit once textures, bump maps and normal maps are applied: the
 // texture multiplies the colour; a bump map tilts N by the height's gradient along the
 // tangent frame, N' = normalize(N − s (h_u T + h_v B)); a normal map replaces N by
@@ -128,18 +126,17 @@ void applyDetail(const Material& m, const rt::SurfaceHit& hit, Material& out, gl
   }
 }
 
+// Colour at a hit: the model's local colour (with shadows when asked), plus
+// kr × (colour seen along the mirror direction) + kt × (colour seen along the refracted
+// direction) — Whitted's formula (SPEC §8).
 glm::vec3 shadeHit(const Frame& f, const Ray& ray, const rt::SurfaceHit& hit, int depth, Rng& rng) {
   const Object& obj = f.scene.objects[hit.object];
   // Light the side facing the viewer (SPEC §7).
   const bool backFacing = glm::dot(hit.normal, ray.direction) > 0.0f;
   glm::vec3 N = backFacing ? -hit.normal : hit.normal;
-  Material detailed;
-  const Material* mp = &obj.material;
-  if (obj.material.hasDetail()) {
-    applyDetail(obj.material, hit, detailed, N);
-    mp = &detailed;
-  }
-  const Material& m = *mp;
+  std::optional<Material> detailed;  // only materials with surface detail are copied
+  if (obj.material.hasDetail()) applyDetail(obj.material, hit, detailed.emplace(), N);
+  const Material& m = detailed ? *detailed : obj.material;
   if (!f.whitted) return shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights);
 
   glm::vec3 color;
