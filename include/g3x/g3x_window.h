@@ -2,6 +2,7 @@
 #ifndef G3X_WINDOW_H
 #define G3X_WINDOW_H
 
+#include "g3x_colors.h"
 #include "g3x_types.h"
 
 #ifdef __cplusplus
@@ -33,6 +34,12 @@ double g3x_GetBkGdCol(void);
 /* The drawing area's size in pixels. */
 int g3x_GetPixWidth(void);
 int g3x_GetPixHeight(void);
+/* Text in the drawing area (6d): the printf-style text with its baseline at window pixel
+   (x, y), (0,0) the bottom-left corner, aligned by pos 'l', 'c' or 'r', in colour col; drawn
+   unlit over the picture. g3x_SelectFont picks the size in pixels (default 12). */
+void g3x_Print(int x, int y, G3Xcolor col, char pos, const char* format, ...);
+void g3x_SelectFont(int size);
+
 /* Snapshots of the drawing area named <name>-YYMMDD-HHMM.NN.<ext> (Ctrl+p / Ctrl+j). */
 void g3x_AutoSnap_png(void);
 void g3x_AutoSnap_jpg(void);

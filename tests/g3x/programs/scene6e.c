@@ -42,6 +42,7 @@ static void draw(void) {
   glTranslated(0., 1.6, -1.);
   glutSolidCube(0.8);
   glPopMatrix();
+  g3x_Print(10, 12, G3Xw, 'l', "angle %.0f", angle);
   if (show_normal) {
     glDisable(GL_LIGHTING);
     glColor3f(1., 1., 1.);
