@@ -28,6 +28,10 @@ void glutSolidTorus(double innerRadius, double outerRadius, int sides, int rings
 void glutWireTorus(double innerRadius, double outerRadius, int sides, int rings);
 void glutSolidCylinder(double radius, double height, int slices, int stacks);
 void glutWireCylinder(double radius, double height, int slices, int stacks);
+/* A teapot after the Utah teapot, placed as GLUT's (Y up, `size` its scale). Its lid, rim
+   and body follow the classic profile; handle and spout are approximations. */
+void glutSolidTeapot(double size);
+void glutWireTeapot(double size);
 
 #ifdef __cplusplus
 }

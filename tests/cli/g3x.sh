@@ -20,6 +20,7 @@ for std in c99 c11; do
 done
 c++ -std=c++17 -Wall -Wextra -Werror "$progs/sphere_cpp.cpp" $flags -o sphere_cpp || { echo "FAIL: sphere_cpp.cpp as C++"; fail=1; }
 cc -std=c99 "$progs/misuse.c" $flags -o misuse || { echo "FAIL: misuse.c"; fail=1; }
+cc -std=c99 -Wall -Wextra -Werror "$progs/teapot.c" $flags -o teapot || { echo "FAIL: teapot.c"; fail=1; }
 # Every declared function and macro of the math and colour headers, as C99 and C11.
 for std in c99 c11; do
   cc -std=$std -Wall -Wextra -Werror -c "$src/tests/g3x/c_api_check.c" $flags -o c_api_$std.o \
@@ -31,6 +32,7 @@ done
 G3X_SNAPSHOT=ff.png ./sphere_c99 || { echo "FAIL: headless run"; fail=1; }
 G3X_SNAPSHOT=ff_c11.png ./sphere_c11 && G3X_SNAPSHOT=ff_cpp.png ./sphere_cpp || fail=1
 G3X_MODEL=course G3X_SNAPSHOT=course.png ./sphere_c99 || fail=1
+G3X_SNAPSHOT=teapot.png ./teapot || { echo "FAIL: teapot run"; fail=1; }
 G3X_SNAPSHOT=e1.png G3X_FRAMES=3 ./scene6e_c99 && G3X_SNAPSHOT=e2.png G3X_FRAMES=3 ./scene6e_c11 || fail=1
 cmp -s ff.png ff_c11.png && cmp -s ff.png ff_cpp.png || { echo "FAIL: C99, C11 and C++ builds differ"; fail=1; }
 cmp -s e1.png e2.png || { echo "FAIL: the 6e program differs between C99 and C11"; fail=1; }
@@ -60,6 +62,9 @@ e = read("e1.png")  # scene6e prints "angle 30" at (10, 12) from the bottom-left
 white = sum(1 for y in range(e[1] - 24, e[1] - 8) for x in range(10, 90)
             if min(e[2][y][3*x:3*x+3]) > 200)
 if white < 20: bad.append("g3x_Print drew no text (%d white pixels)" % white)
+t = read("teapot.png")  # the teapot covers a good part of the picture, and its colour is orange
+lit = sum(1 for y in range(t[1]) for x in range(t[0]) if t[2][y][3*x] > 60 and t[2][y][3*x+2] < t[2][y][3*x])
+if lit < 0.1 * t[0] * t[1]: bad.append("glutSolidTeapot drew too little (%d pixels)" % lit)
 d, _ = within("ff.png", "course.png", 0)
 if d > 0.99: bad.append("G3X_MODEL=course changed nothing")
 if bad: print("FAIL: " + "; ".join(bad)); sys.exit(1)
