@@ -107,7 +107,10 @@ void drawFrame() {
   const Camera cam = s.camera();
   glViewport(0, 0, s.width, s.height);
   glClearColor(static_cast<float>(s.bkg), static_cast<float>(s.bkg), static_cast<float>(s.bkg), 1.0f);
+  glEnable(GL_SCISSOR_TEST);  // clear the drawing area only, not the controls' strip
+  glScissor(0, 0, s.width, s.height);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixf(glm::value_ptr(cam.clipFromView(static_cast<float>(s.width) / s.height)));  // gluPerspective
   glMatrixMode(GL_MODELVIEW);
@@ -383,9 +386,8 @@ int runWindow() {
     warn("cannot open the display; run headless with G3X_SNAPSHOT=out.png");
     return 1;
   }
-  const bool panel = !s.controls.empty();
   glfwDefaultWindowHints();  // a compatibility context: OpenGL 1.x calls work
-  gWindow = glfwCreateWindow(s.width + (panel ? kPanelWidth : 0), s.height, s.name.c_str(), nullptr, nullptr);
+  gWindow = glfwCreateWindow(s.width, s.height, s.name.c_str(), nullptr, nullptr);
   if (!gWindow) {
     glfwTerminate();
     warn("cannot create an OpenGL window");
@@ -405,6 +407,9 @@ int runWindow() {
   initialState();
   if (s.init) s.init();
   if (s.ctrl) s.ctrl();
+  // As libg3x, the controls' strip appears once ctrl() has created controls.
+  const bool panel = !s.controls.empty();
+  if (panel) glfwSetWindowSize(gWindow, s.width + kPanelWidth, s.height);
   bool wasFull = false;
   int wx = 0, wy = 0, ww = 0, wh = 0;
   while (!glfwWindowShouldClose(gWindow) && !s.quit) {

@@ -106,6 +106,11 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
     xdotool key X; xdotool key X; xdotool key z; sleep 0.1   # light +0.25 x, −0.125 z
     xdotool key n; xdotool key n; xdotool key n; sleep 0.1   # the key action, 3 times
     xdotool key ctrl+w; xdotool key ctrl+p; sleep 0.5
+    # The controls' strip at the right of the 400x300 drawing area: the "level" scrollbar
+    # (clicked near its right end) and the "flag" switch.
+    xdotool mousemove --window $wid 560 36 click 1; sleep 0.3
+    xdotool mousemove --window $wid 417 59 click 1; sleep 0.3
+    xdotool mousemove --window $wid 200 150; sleep 0.2
     xdotool key Escape
     for i in $(seq 50); do kill -0 $prog 2>/dev/null || break; sleep 0.1; done
     kill -0 $prog 2>/dev/null && { echo "FAIL: ESC did not quit"; kill $prog; fail=1; }
@@ -126,8 +131,10 @@ if not near(vals.get("dist", 0), 8.0 / 1.05): bad.append("dist " + str(vals.get(
 if vals.get("light") != [5.25, 5.0, 4.875]: bad.append("light %s" % vals.get("light"))
 if vals.get("bkg") != "1.000": bad.append("ctrl+w bkg " + str(vals.get("bkg")))
 if vals.get("presses") != "3": bad.append("key action presses " + str(vals.get("presses")))
+if not float(vals.get("level", 0)) > 0.9: bad.append("scrollbar level " + str(vals.get("level")))
+if vals.get("flag") != "1": bad.append("switch flag " + str(vals.get("flag")))
 if bad: print("FAIL: window input: " + "; ".join(bad)); sys.exit(1)
-print("ok: drag, wheel, X/z, a key action, ctrl+w and ESC behave as libg3x's")
+print("ok: drag, wheel, X/z, a key action, ctrl+w, a scrollbar, a switch and ESC behave as libg3x's")
 PY
     ls interactive-*.00.png >/dev/null 2>&1 || { echo "FAIL: ctrl+p snapshot <name>-YYMMDD-HHMM.NN.png"; ls; fail=1; }
   fi

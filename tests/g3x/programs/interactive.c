@@ -26,6 +26,7 @@ static void quit(void) {
   printf("theta %.6f phi %.6f dist %.6f\n", c->theta, c->phi, c->dist);
   printf("light %.6f %.6f %.6f\n", l->pos.x, l->pos.y, l->pos.z);
   printf("bkg %.3f presses %d\n", g3x_GetBkgCol(), presses);
+  printf("level %.3f flag %d\n", level, flag ? 1 : 0);
   fflush(stdout);
 }
 
