@@ -39,27 +39,16 @@ done
 mkdir -p "$out"
 cd "$out"  # POV-Ray's default I/O restrictions allow writing in the current directory
 
+# shellcheck source=bench/common.sh
+source "$here/common.sh"
 {
-  echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
-  echo "povray: $(povray --version 2>&1 | grep -m1 'POV-Ray')"
-  echo "hyperfine: $(hyperfine --version)"
+  machine_lines
   echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "image: ${width}x${height}, threads: $threads, runs: $warmup warmup + $runs"
 } | tee machine.txt >&2
 
 for scene in $scenes; do
-  json="$here/scenes/$scene.json"
-  "$build/scene_to_pov" "$json" "$scene.pov" --width "$width" --height "$height" | tee "$scene.convert.txt" >&2
-  illum_cmd="'$build/illum' render '$json' -o '$scene-illum.png' --width $width --height $height -q"
-  pov_cmd="povray '+I$scene.pov' '+O$scene-povray.png' +W$width +H$height -A +WT$threads -D +FN File_Gamma=1.0 -GA"
-  echo "== $scene" >&2
-  hyperfine --style basic --warmup "$warmup" --runs "$runs" --export-json "$scene.hyperfine.json" \
-    -n illum "$illum_cmd" -n povray "$pov_cmd" >&2
-  # One more POV-Ray run with its statistics (parse time, trace time) on stderr.
-  povray "+I$scene.pov" "+O$scene-povray.png" "+W$width" "+H$height" -A "+WT$threads" -D +FN \
-    File_Gamma=1.0 >"$scene.povray.log" 2>&1
-  "$build/image_diff" "$scene-illum.png" "$scene-povray.png" --json --diff "$scene-diff.png" \
-    >"$scene.diff.json"
+  time_scene "$scene" "$here/scenes/$scene.json"
 done
 # Fixed cost of each command: an empty scene rendered at 1x1 (start-up, scene set-up,
 # shutdown). POV-Ray 3.7's front end polls its back end with 10-50 ms sleeps, which

@@ -49,11 +49,8 @@ done
 mkdir -p "$out"
 cd "$out"  # POV-Ray's default I/O restrictions allow writing in the current directory
 
-pov() {  # pov SCENE.pov OUT.png W H [more options]
-  local in=$1 png=$2 w=$3 h=$4
-  shift 4
-  povray "+I$in" "+O$png" "+W$w" "+H$h" -A "+WT$threads" -D +FN File_Gamma=1.0 "$@"
-}
+# shellcheck source=bench/common.sh
+source "$here/common.sh"  # machine_lines, pov, time_scene
 
 # --- Untimed checks of the conversion (320x240) -------------------------------------------
 for d in 1 2; do
@@ -107,9 +104,7 @@ while python3 -c "import sys; sys.exit(float(open('/proc/loadavg').read().split(
 done
 
 {
-  echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
-  echo "povray: $(povray --version 2>&1 | grep -m1 'POV-Ray')"
-  echo "hyperfine: $(hyperfine --version)"
+  machine_lines
   echo "waited ${waited} s for load < $load_max"
   echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "image: ${width}x${height}, threads: $threads, runs: $warmup warmup + $runs"
@@ -117,16 +112,7 @@ done
 
 for scene in $scenes; do
   json="$here/scenes/$scene.json"
-  "$build/scene_to_pov" "$json" "$scene.pov" --width "$width" --height "$height" | tee "$scene.convert.txt" >&2
-  illum_cmd="'$build/illum' render '$json' -o '$scene-illum.png' --width $width --height $height -q"
-  pov_cmd="povray '+I$scene.pov' '+O$scene-povray.png' +W$width +H$height -A +WT$threads -D +FN File_Gamma=1.0 -GA"
-  echo "== $scene (load $(cut -d' ' -f1 /proc/loadavg))" >&2
-  hyperfine --style basic --warmup "$warmup" --runs "$runs" --export-json "$scene.hyperfine.json" \
-    -n illum "$illum_cmd" -n povray "$pov_cmd" >&2
-  # One more POV-Ray run with its statistics (parse and trace time, ray counts) on stderr.
-  pov "$scene.pov" "$scene-povray.png" "$width" "$height" >"$scene.povray.log" 2>&1
-  "$build/image_diff" "$scene-illum.png" "$scene-povray.png" --json --diff "$scene-diff.png" \
-    >"$scene.diff.json"
+  time_scene "$scene" "$json"
   "$build/image_diff" "$scene-illum.png" "$scene-povray.png" --list 10 >"$scene.diff.txt"
   # illum's ray tree, Embree alone on it, illum::render in the same process.
   "$build/embree_raw" "$json" --width "$width" --height "$height" --runs "$runs" --json \
@@ -178,7 +164,7 @@ for scene in scenes:
 print()
 print("illum's rays by kind (embree_raw) and POV-Ray's own counts (its statistics):")
 print()
-print("| scene | primary | shadow (of which light below horizon) | mirror | refracted | deepest bounce "
+print("| scene | primary | shadow (+ not traced: light below the horizon) | mirror | refracted | deepest bounce "
       "| POV-Ray rays (primary + reflected) | POV-Ray shadow ray tests | POV-Ray max level |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
 for scene in scenes:
@@ -187,7 +173,7 @@ for scene in scenes:
     rays = re.search(r"Rays:\s+(\d+)", log)
     sh = re.search(r"Shadow Ray Tests:\s+(\d+)", log)
     lvl = re.search(r"Max Level:\s+(\S+)", log)
-    print(f"| {scene} | {r['primary']:,} | {r['shadow']:,} ({r['shadow_below_horizon']:,}) "
+    print(f"| {scene} | {r['primary']:,} | {r["shadow"]:,} (+{r["shadow_below_horizon"]:,}) "
           f"| {r['mirror']:,} | {r['refracted']:,} | {raws[scene]['max_depth']} "
           f"| {int(rays.group(1)) if rays else 0:,} | {int(sh.group(1)) if sh else 0:,} "
           f"| {lvl.group(1) if lvl else '?'} |")

@@ -59,7 +59,7 @@ struct StoredRay {
 /// The ray tree of some pixels, by kind.
 struct RaySet {
   std::vector<StoredRay> primary, shadow, mirror, refracted;
-  std::size_t shadowBelowHorizon = 0;  ///< shadow rays towards a light with N·w ≤ 0
+  std::size_t shadowBelowHorizon = 0;  ///< shadow rays skipped: light below the horizon
   int maxDepth = 0;                    ///< deepest bounce reached
   void append(const RaySet& o) {
     primary.insert(primary.end(), o.primary.begin(), o.primary.end());
@@ -120,6 +120,11 @@ class TreeBuilder {
       const glm::vec3 toL = L.position - P;
       const float dist = glm::length(toL);
       if (dist <= 0.0f) continue;
+      // As illum does (src/rt/renderer.cpp): no shadow rays towards a light below the horizon.
+      if (glm::dot(N, toL) <= -L.radius) {
+        out.shadowBelowHorizon += static_cast<std::size_t>(n);
+        continue;
+      }
       const glm::vec3 w = toL / dist;
       glm::vec3 a(0.0f), b(0.0f);
       if (n > 1) {
@@ -140,7 +145,6 @@ class TreeBuilder {
         const float len = glm::length(d);
         if (len <= 0.0f) continue;
         out.shadow.push_back({o, d / len, 0.0f, len * (1.0f - 1e-6f)});
-        if (glm::dot(N, w) <= 0.0f) ++out.shadowBelowHorizon;
       }
     }
   }
@@ -377,7 +381,7 @@ int main(int argc, char** argv) {
     line("refracted (rtcIntersect1)", rays.refracted.size(), hitsRefracted, tRefracted);
     line("all, raw (1-ray primaries)", rays.total(), 0, tRaw);
     line("all, raw (8-wide primaries)", rays.total(), 0, tRaw8);
-    std::printf("shadow rays towards a light below the horizon (N.w <= 0): %zu\n",
+    std::printf("shadow rays not traced, light below the horizon (N.w <= 0): %zu\n",
                 rays.shadowBelowHorizon);
     std::printf("deepest bounce: %d (raytrace.depth %d)\n", rays.maxDepth, scene.raytrace.depth);
     std::printf("Embree scene build: %.4f s\n", tBuild);

@@ -39,12 +39,9 @@ long long mtimeOf(const std::string& path) {
 
 ViewState* stateOf(GLFWwindow* w) { return static_cast<ViewState*>(glfwGetWindowUserPointer(w)); }
 
-void saveSnapshot(ViewState& s, const gl::Framebuffer& fb, const std::string& ext) {
-  const std::string name = snapshotName(s.sceneName, ext);
+void snapshot(ViewState& s, const gl::Framebuffer& fb, const std::string& ext) {
   try {
-    const Image8 img = to8bit(fb.read());
-    if (ext == "png") writePng(img, name);
-    else writeJpeg(img, name);
+    const std::string name = saveSnapshot(to8bit(fb.read()), s.sceneName, ext);
     s.status = "snapshot " + name;
     std::fprintf(stderr, "illum view: wrote %s\n", name.c_str());
   } catch (const InputError& e) {
@@ -297,8 +294,8 @@ int run(const ViewerOptions& o) {
       renderer.draw(s.scene, s.draw);
       buildOverlay(s, overlay);
       renderer.drawOverlay(s.scene, overlay, s.draw);
-      if (gPending.png) saveSnapshot(s, fb, "png");
-      if (gPending.jpg) saveSnapshot(s, fb, "jpg");
+      if (gPending.png) snapshot(s, fb, "png");
+      if (gPending.jpg) snapshot(s, fb, "jpg");
       gPending.png = gPending.jpg = false;
       ++frame;
       if (o.frames > 0 && frame >= o.frames) {
@@ -314,12 +311,7 @@ int run(const ViewerOptions& o) {
       }
 
       int fbW = 0, fbH = 0;
-      glfwGetFramebufferSize(window.handle(), &fbW, &fbH);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, fbW, fbH);
-      glClearColor(0.12f, 0.12f, 0.14f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-      fb.blitToWindow(0, fbH - o.height);
+      window.showTopLeft(fb, o.height, glm::vec3(0.12f, 0.12f, 0.14f), fbW, fbH);
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();

@@ -61,3 +61,14 @@ std::string snapshotName(const std::string& name, const std::string& ext) {
 }
 
 }  // namespace illum
+
+namespace illum {
+
+std::string saveSnapshot(const Image8& img, const std::string& name, const std::string& ext) {
+  const std::string file = snapshotName(name, ext);
+  if (ext == "png") writePng(img, file);
+  else writeJpeg(img, file);
+  return file;
+}
+
+}  // namespace illum

@@ -149,11 +149,8 @@ Image8 readDrawingArea() {
 }
 
 void snapshot(const char* ext) {
-  const std::string file = snapshotName(state().name, ext);
   try {
-    const Image8 img = readDrawingArea();
-    if (std::strcmp(ext, "png") == 0) writePng(img, file);
-    else writeJpeg(img, file);
+    const std::string file = saveSnapshot(readDrawingArea(), state().name, ext);
     std::fprintf(stderr, "[g3x] snapshot %s\n", file.c_str());
   } catch (const InputError& e) {
     warn(e.what());

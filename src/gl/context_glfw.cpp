@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "illum/gl/renderer.h"
 #include "illum/gl/window.h"
 
 namespace illum::gl {
@@ -54,6 +55,15 @@ std::string Window::description() const {
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 
 void Window::swapBuffers() { glfwSwapBuffers(window_); }
+
+void Window::showTopLeft(const Framebuffer& fb, int height, glm::vec3 clear, int& fbWidth, int& fbHeight) {
+  glfwGetFramebufferSize(window_, &fbWidth, &fbHeight);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fbWidth, fbHeight);
+  glClearColor(clear.r, clear.g, clear.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  fb.blitToWindow(0, fbHeight - height);
+}
 
 void Window::toggleFullscreen() {
   if (glfwGetWindowMonitor(window_)) {

@@ -275,11 +275,8 @@ int Program::runWindow() {
         renderer_->drawOverlay(frame_, axes, options_);
       }
       if (s.png || s.jpg) {
-        const std::string file = snapshotName(name_, s.png ? "png" : "jpg");
         try {
-          const Image8 img = to8bit(fb.read());
-          if (s.png) writePng(img, file);
-          else writeJpeg(img, file);
+          const std::string file = saveSnapshot(to8bit(fb.read()), name_, s.png ? "png" : "jpg");
           std::fprintf(stderr, "%s: wrote %s\n", name_.c_str(), file.c_str());
         } catch (const InputError& e) {
           std::fprintf(stderr, "illum: %s\n", e.what());
@@ -287,12 +284,7 @@ int Program::runWindow() {
         s.png = s.jpg = false;
       }
       int fbW = 0, fbH = 0;
-      glfwGetFramebufferSize(window.handle(), &fbW, &fbH);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, fbW, fbH);
-      glClearColor(0, 0, 0, 1);
-      glClear(GL_COLOR_BUFFER_BIT);
-      fb.blitToWindow(0, fbH - height_);
+      window.showTopLeft(fb, height_, glm::vec3(0.0f), fbW, fbH);
       window.swapBuffers();
     }
     if (exit_) exit_();

@@ -7,9 +7,13 @@
 
 #include "illum/gl/context.h"
 
+#include <glm/vec3.hpp>
+
 struct GLFWwindow;
 
 namespace illum::gl {
+
+class Framebuffer;
 
 /// A window and its current OpenGL 3.3 core context.
 class Window : public Context {
@@ -25,6 +29,10 @@ class Window : public Context {
   /// True once the user asked to close the window.
   bool shouldClose() const;
   void swapBuffers();
+  /// Clears the window's framebuffer with `clear` and copies `fb` (a view `height` pixels
+  /// high) to its top-left corner; the window's framebuffer stays bound and its size is
+  /// returned, for the UI drawn next.
+  void showTopLeft(const Framebuffer& fb, int height, glm::vec3 clear, int& fbWidth, int& fbHeight);
   /// Switches between windowed and full-screen on the primary monitor.
   void toggleFullscreen();
 
