@@ -173,7 +173,7 @@ for scene in scenes:
     rays = re.search(r"Rays:\s+(\d+)", log)
     sh = re.search(r"Shadow Ray Tests:\s+(\d+)", log)
     lvl = re.search(r"Max Level:\s+(\S+)", log)
-    print(f"| {scene} | {r['primary']:,} | {r["shadow"]:,} (+{r["shadow_below_horizon"]:,}) "
+    print(f"| {scene} | {r['primary']:,} | {r['shadow']:,} (+{r['shadow_below_horizon']:,}) "
           f"| {r['mirror']:,} | {r['refracted']:,} | {raws[scene]['max_depth']} "
           f"| {int(rays.group(1)) if rays else 0:,} | {int(sh.group(1)) if sh else 0:,} "
           f"| {lvl.group(1) if lvl else '?'} |")
