@@ -4,16 +4,30 @@
 #ifndef G3X_H
 #define G3X_H
 
+/* As libg3x's headers: GNU extensions in C (M_PI, strdup, ...) when g3x.h comes first. */
+#if !defined(__cplusplus) && !defined(_GNU_SOURCE)
+#define _GNU_SOURCE
+#endif
+
 #include <GL/gl.h>
 #include <GL/glu.h>
+/* The standard headers libg3x's g3x.h includes, which its programs rely on. */
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/time.h>
+#include <sys/times.h>
+#include <sys/types.h>
+#include <time.h>
+#include <unistd.h>
 
 #include "g3x_types.h"
 #include "g3x_geom.h"
 #include "g3x_transfo.h"
 #include "g3x_colors.h"
+#include "g3x_tools.h"
 #include "g3x_material.h"
 #include "g3x_camlight.h"
 #include "g3x_control.h"

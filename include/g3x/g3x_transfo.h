@@ -145,6 +145,8 @@ G3Xvector g3x_Mat_x_Vector(G3Xhmat A, G3Xvector V);
 G3Xpoint g3x_Mat_x_Point(G3Xhmat A, G3Xpoint P);
 /* A (x, y, z, delta): delta = 1 for a point, 0 for a vector (last row ignored) */
 G3Xcoord g3x_Mat_x_Coord3d(G3Xhmat A, double x, double y, double z, double delta);
+/* the same (the name 6d's header gives it) */
+G3Xcoord g3x_Mat_x_Coord2d(G3Xhmat A, double x, double y, double z, double delta);
 /* the product A B (apply B first, then A) */
 G3Xhmat g3x_Mat_x_Mat(G3Xhmat A, G3Xhmat B);
 /* 6e: writes M^-1 to *Mi (Mi may be NULL) and returns true; false, *Mi untouched, if singular */

@@ -13,14 +13,24 @@
 #define PI 3.14159265358979323846264338327950288
 #endif
 
-/* degrees -> radians */
-#ifndef DegToRad
-#define DegToRad(a) ((a) * (PI / 180.))
+/* pi/2, pi/4 and sqrt(2), as libg3x names them */
+#ifndef PI_2
+#define PI_2 1.5707963267948966
+#endif
+#ifndef PI_4
+#define PI_4 0.7853981633974483
+#endif
+#ifndef Racin2
+#define Racin2 1.414213562373095
 #endif
 
-/* radians -> degrees */
+/* degrees -> radians and back: constants to multiply by, as in every libg3x version
+ * (angle * DegToRad), not function-like macros */
+#ifndef DegToRad
+#define DegToRad 0.0174532925199433
+#endif
 #ifndef RadToDeg
-#define RadToDeg(a) ((a) * (180. / PI))
+#define RadToDeg 57.29577951308232
 #endif
 
 /* square of a (a is evaluated twice) */
@@ -57,9 +67,31 @@
 #define CLIP(min, x, max) (((x) < (min)) ? (min) : (((x) > (max)) ? (max) : (x)))
 #endif
 
-/* true when |x| < 1e-20 (libg3x's test for zero) */
+/* libg3x's threshold for zero (6d: 1e-20) and its test |x| < ZERO */
+#ifndef ZERO
+#define ZERO 1.e-20
+#endif
 #ifndef G3Xiszero
-#define G3Xiszero(x) (((x) < 1.e-20) && ((x) > -1.e-20))
+#define G3Xiszero(x) (((x) < ZERO) && ((x) > -ZERO))
+#endif
+
+/* libg3x's short unsigned types (guarded as libg3x guards them; glibc's <sys/types.h> may
+ * declare the same typedefs, which C11 and C++ accept twice) */
+#ifndef _UCHAR_
+#define _UCHAR_
+typedef unsigned char uchar;
+#endif
+#ifndef _USHORT_
+#define _USHORT_
+typedef unsigned short ushort;
+#endif
+#ifndef _UINT_
+#define _UINT_
+typedef unsigned int uint;
+#endif
+#ifndef _ULINT_
+#define _ULINT_
+typedef unsigned long int ulint;
 #endif
 
 #endif /* ILLUM_G3X_TYPES_H */

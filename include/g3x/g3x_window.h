@@ -3,6 +3,7 @@
 #define G3X_WINDOW_H
 
 #include "g3x_colors.h"
+#include "g3x_geom.h"
 #include "g3x_types.h"
 
 #ifdef __cplusplus
@@ -39,10 +40,42 @@ int g3x_GetPixHeight(void);
    unlit over the picture. g3x_SelectFont picks the size in pixels (default 12). */
 void g3x_Print(int x, int y, G3Xcolor col, char pos, const char* format, ...);
 void g3x_SelectFont(int size);
+/* The older form: msg at (x, y), 10 pixels, left aligned. */
+void g3x_Write(const char* msg, int x, int y, G3Xcolor col);
+/* Text, 6e: size 's', 'm', 'l', 'L' (10, 12, 18, 24 pixels), style 'n' or 'b' (bold), position
+   'l', 'c', 'r' (left, centre, right of x); 0 keeps the current value. Default 'm', 'n', 'l'. */
+void g3x_SetFontAttributes(char size, char style, char pos);
+/* The printf-style text at window pixel (x, y) ((0,0) bottom left; the baseline a few pixels
+   below y, as libg3x), with the font attributes, in colour col. */
+void g3x_StaticPrint(int x, int y, G3Xcolor col, const char* format, ...);
+/* The same in a box: `margin` pixels around the text, filled with bkgcol, a border of
+   `borderw` pixels in txtcol. */
+void g3x_StaticTextBox(int x, int y, int margin, G3Xcolor txtcol, G3Xcolor bkgcol, int borderw,
+                       const char* format, ...);
+
+/* The animation: g3x_Stop pauses it, g3x_Continue starts it (as SPACE), g3x_Running says
+   whether it runs. g3x_Refresh / g3x_Show ask for a redraw (every frame is drawn anyway). */
+void g3x_Stop(void);
+void g3x_Continue(void);
+bool g3x_Running(void);
+void g3x_Refresh(void);
+void g3x_Show(void);
+/* Obsolete in libg3x; nothing to do here. */
+void g3x_SetAutoDisplay(bool flag);
+void g3x_ToggleAutoDisplay(void);
+/* 6e: radians per pixel of a left drag (default 0.005). */
+double g3x_GetMouseSpeed(void);
+void g3x_SetMouseSpeed(double speed);
 
 /* Snapshots of the drawing area named <name>-YYMMDD-HHMM.NN.<ext> (Ctrl+p / Ctrl+j). */
 void g3x_AutoSnap_png(void);
 void g3x_AutoSnap_jpg(void);
+/* A snapshot of the bottom-left w x h pixels of the drawing area, named
+   <basename>-YYMMDD-HHMM.NN.<format>; format "png" or "jpg" (libg3x's other formats give a
+   message). Returns true once written. */
+bool g3x_Snapshot(const char* format, const char* basename, int w, int h);
+/* Video is not recorded here: a message, and the animation starts (as libg3x's does). */
+void g3x_AutoStartVideo(void);
 
 #ifdef __cplusplus
 }

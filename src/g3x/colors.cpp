@@ -34,15 +34,35 @@ G3Xcolor hsvToRgb(float h, float s, float v, float a) {
   return rgba(static_cast<float>(r), static_cast<float>(g), static_cast<float>(b), a);
 }
 
+// libg3x's colour-map ramp: sector k = (int)h of the six, x = (h - k)^2 (or mod(x)), the
+// rising channel x·v, the falling one v - x·v (libg3x's g3x_ColorMapHSV360_va and variants).
+G3Xcolor ramp(float h, float v, float a, float (*mod)(float)) {
+  if (!std::isfinite(h)) h = 0.f;
+  const int k = static_cast<int>(h);
+  float x = (h - k) * (h - k);
+  if (mod) x = mod(x);
+  x *= v;
+  switch (k) {
+    case 0: return rgba(v, x, 0.f, a);
+    case 1: return rgba(v - x, v, 0.f, a);
+    case 2: return rgba(0.f, v, x, a);
+    case 3: return rgba(0.f, v - x, v, a);
+    case 4: return rgba(x, 0.f, v, a);
+    default: return rgba(v, 0.f, v - x, a);
+  }
+}
+
 }  // namespace
 
 extern "C" {
 
 void g3x_Color3fv(G3Xcolor c) { glColor3f(c.r, c.g, c.b); }
 
+void g3x_Color3v(G3Xcolor c) { glColor3f(c.r, c.g, c.b); }
+
 void g3x_Color4fv(G3Xcolor c) { glColor4f(c.r, c.g, c.b, c.a); }
 
-G3Xcolor g3x_mapscal4(G3Xcolor c, float k) { return rgba(k * c.r, k * c.g, k * c.b, c.a); }
+G3Xcolor g3x_mapscal4(G3Xcolor c, float k) { return rgba(k * c.r, k * c.g, k * c.b, k * c.a); }
 
 G3Xcolor g3x_mapvect4(G3Xcolor c, G3Xcolor m) {
   return rgba(c.r * m.r, c.g * m.g, c.b * m.b, c.a * m.a);
@@ -56,8 +76,7 @@ double g3x_ColorDist(G3Xcolor c1, G3Xcolor c2) {
   const double dr = std::fabs(static_cast<double>(c1.r) - c2.r);
   const double dg = std::fabs(static_cast<double>(c1.g) - c2.g);
   const double db = std::fabs(static_cast<double>(c1.b) - c2.b);
-  const double da = std::fabs(static_cast<double>(c1.a) - c2.a);
-  return MAX(MAX3(dr, dg, db), da);
+  return MAX3(dr, dg, db);
 }
 
 G3Xcolor g3x_rgba_hsva_4fv(G3Xcolor c) {
@@ -87,25 +106,23 @@ G3Xcolor g3x_hsva_rgba_4f(float h, float s, float v, float a) { return hsvToRgb(
 
 G3Xcolor g3x_h110_rgba_1f(float h) { return hsvToRgb(h, 1.f, 1.f, 0.f); }
 
-void g3x_ColorMapHSV360(G3Xcolor* map, int n) { g3x_ColorMapHSV360_va(map, n, 1.f, 0.f); }
+void g3x_ColorMapHSV360(G3Xcolor* map, int n) {
+  for (int i = 0; i < n; ++i) map[i] = hsvToRgb(static_cast<float>(static_cast<double>(i) / n), 1.f, 1.f, 0.f);
+}
 
 void g3x_ColorMapHSV360_va(G3Xcolor* map, int n, float v, float a) {
-  for (int i = 0; i < n; ++i) {
-    map[i] = hsvToRgb(static_cast<float>(static_cast<double>(i) / n), 1.f, v, a);
-  }
+  for (int i = 0; i < n; ++i) map[i] = ramp(static_cast<float>(6.0 * i / n), v, a, nullptr);
 }
 
 void g3x_ColorMapHSV360_interv(G3Xcolor* map, int n, float min, float max) {
   for (int i = 0; i < n; ++i) {
-    const double h = min + (static_cast<double>(max) - min) * i / n;
-    map[i] = hsvToRgb(static_cast<float>(h), 1.f, 1.f, 0.f);
+    const float h = 6.0f * (min + (static_cast<float>(i) / (static_cast<float>(n) * max) - min));
+    map[i] = ramp(h, 1.f, 0.f, nullptr);
   }
 }
 
-void g3x_ColorMapHSV360_modulate(G3Xcolor* map, int n) {
-  for (int i = 0; i < n; ++i) {
-    map[i] = hsvToRgb(static_cast<float>(static_cast<double>(i) / n), 1.f, i % 2 ? .75f : 1.f, 0.f);
-  }
+void g3x_ColorMapHSV360_modulate(G3Xcolor* map, int n, float (*mod_func)(float)) {
+  for (int i = 0; i < n; ++i) map[i] = ramp(static_cast<float>(6.0 * i / n), 1.f, 0.f, mod_func);
 }
 
 void g3x_SetIndexColor(G3Xcolor* map, int idx, G3Xcolor col) { map[idx] = col; }

@@ -3,6 +3,7 @@
 
 #include <epoxy/gl.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "state.h"
@@ -40,8 +41,26 @@ int addScroll(const char* fn, Control::Kind kind, const char* name, double* d, i
   c.min = min;
   c.max = max;
   c.mf = mf > 0 ? mf : 1.0;
+  c.id = state().scrolls++;
   state().controls.push_back(c);
-  return static_cast<int>(state().controls.size()) - 1;
+  return c.id;
+}
+
+int addAnonymous(const char* fn, Control::Kind kind, const char* name, double init, const char* info) {
+  if (!name) {
+    warn(std::string(fn) + ": NULL name (control ignored)");
+    return -1;
+  }
+  State& s = state();
+  s.anonymous.push_back(init < 0 ? 0 : init > 1 ? 1 : init);
+  return addScroll(fn, kind, name, &s.anonymous.back(), nullptr, 0.0, 1.0, 1.0, info);
+}
+
+Control* scroll(const char* fn, int id) {
+  for (Control& c : state().controls)
+    if ((c.kind == Control::Kind::ScrollH || c.kind == Control::Kind::ScrollV) && c.id == id) return &c;
+  warn(std::string(fn) + ": no scrollbar " + std::to_string(id));
+  return nullptr;
 }
 
 }  // namespace
@@ -65,10 +84,48 @@ int g3x_CreateScrollv_i(const char* name, int* prm, int min, int max, double mf,
   return illum::g3x::addScroll("g3x_CreateScrollv_i", Control::Kind::ScrollV, name, nullptr, prm, min, max, mf, info);
 }
 
+int g3x_CreateAnonymousScrollh(const char* name, double init, const char* info) {
+  return illum::g3x::addAnonymous("g3x_CreateAnonymousScrollh", Control::Kind::ScrollH, name, init, info);
+}
+int g3x_CreateAnonymousScrollv(const char* name, double init, const char* info) {
+  return illum::g3x::addAnonymous("g3x_CreateAnonymousScrollv", Control::Kind::ScrollV, name, init, info);
+}
+
+double g3x_GetScrollCursor(int id) {
+  const Control* c = illum::g3x::scroll("g3x_GetScrollCursor", id);
+  if (!c) return 0.0;
+  const double v = c->d ? *c->d : static_cast<double>(*c->i);
+  double t = (v - c->min) / (c->max - c->min);
+  t = t < 0 ? 0 : t > 1 ? 1 : t;
+  return std::pow(t, 1.0 / c->mf);  // the cursor of value = min + cursor^mf (max - min)
+}
+
+void g3x_SetScrollColor(int id, G3Xcolor col) {
+  if (Control* c = illum::g3x::scroll("g3x_SetScrollColor", id)) {
+    c->coloured = true;
+    c->colour = col;
+  }
+}
+
+void g3x_SetScrollWidth(int width) { state().scrollWidth = width < 3 ? 3 : width > 12 ? 12 : width; }
+
+int g3x_GetSwitch(void) {
+  const int k = state().pressedSwitch;
+  state().pressedSwitch = -1;
+  return k;
+}
+
+int g3x_GetPopUp(void) {
+  const int k = state().pressedPopUp;
+  state().pressedPopUp = -1;
+  return k;
+}
+
 bool g3x_CreateSwitch(const char* txt, bool* flag, const char* info) {
   if (!illum::g3x::checkName("g3x_CreateSwitch", txt, flag)) return false;
   Control c{Control::Kind::Switch, txt, info ? info : ""};
   c.flag = flag;
+  c.id = state().switches++;
   state().controls.push_back(c);
   return true;
 }
@@ -78,8 +135,10 @@ int g3x_CreateButton(const char* text, const char* info) {
     illum::g3x::warn("g3x_CreateButton: NULL text (button ignored)");
     return -1;
   }
-  state().controls.push_back(Control{Control::Kind::Button, text, info ? info : ""});
-  return static_cast<int>(state().controls.size()) - 1;
+  Control c{Control::Kind::Button, text, info ? info : ""};
+  c.id = state().buttons++;
+  state().controls.push_back(c);
+  return c.id;
 }
 
 int g3x_GetButton(void) {
@@ -95,6 +154,7 @@ bool g3x_CreatePopUp(const char* name, void (*action)(void), const char* info) {
   }
   Control c{Control::Kind::PopUp, name, info ? info : ""};
   c.action = action;
+  c.id = state().popups++;
   state().controls.push_back(c);
   return true;
 }

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include "g3x/g3x_geom.h"
+#include "g3x/g3x_tools.h"
 
 namespace {
 
@@ -16,8 +18,23 @@ G3Xcoord make(double x, double y, double z) {
   return c;
 }
 
-// A uniform double in [-1, 1] from rand().
-double randomSigned() { return 2.0 * (static_cast<double>(std::rand()) / RAND_MAX) - 1.0; }
+// The half-degree tables (libg3x builds them in g3x_InitWindow; here on first use).
+struct CosSin {
+  double c, s;
+};
+const double kHalfDegreesPerRadian = 114.591559026;  // 360 / π, libg3x's constant
+
+CosSin lut(long long idx) {
+  static const std::vector<CosSin> table = [] {
+    std::vector<CosSin> t(720);
+    const double step = 3.14159265358979323846 / 360.0;
+    for (int i = 0; i < 720; ++i) t[i] = {std::cos(i * step), std::sin(i * step)};
+    return t;
+  }();
+  long long i = idx % 720;
+  if (i < 0) i += 720;  // libg3x indexes with i % 720 and reads outside the table for i < 0
+  return table[static_cast<std::size_t>(i)];
+}
 
 }  // namespace
 
@@ -32,15 +49,12 @@ G3Xvector g3x_Vector(G3Xpoint A, G3Xpoint B) { return make(B.x - A.x, B.y - A.y,
 G3Xvector g3x_Vector2p(G3Xpoint A, G3Xpoint B) { return g3x_Vector(A, B); }
 
 G3Xvector g3x_RandomVector(double maxsize) {
-  // Rejection sampling in the unit ball (acceptance pi/6 per try), then scaled.
-  double x, y, z, r2;
-  do {
-    x = randomSigned();
-    y = randomSigned();
-    z = randomSigned();
-    r2 = x * x + y * y + z * z;
-  } while (r2 > 1.0);
-  return make(maxsize * x, maxsize * y, maxsize * z);
+  // libg3x 6d: each component g3x_Rand_MinMax(-maxsize, +maxsize), drawn x, y, z in turn (a
+  // cube, not a ball, despite the header's "norm < maxnorm").
+  const double x = g3x_Rand_MinMax(-maxsize, maxsize);
+  const double y = g3x_Rand_MinMax(-maxsize, maxsize);
+  const double z = g3x_Rand_MinMax(-maxsize, maxsize);
+  return make(x, y, z);
 }
 
 G3Xvector g3x_AddVect(G3Xvector U, G3Xvector V) { return make(U.x + V.x, U.y + V.y, U.z + V.z); }
@@ -73,11 +87,18 @@ G3Xvector g3x_ProdVect3P(G3Xpoint A, G3Xpoint B, G3Xpoint C) {
   return g3x_ProdVect(g3x_Vector(A, B), g3x_Vector(A, C));
 }
 
-G3Xvector g3x_NormalVector(G3Xpoint A, G3Xpoint B, G3Xpoint C) {
-  G3Xvector N = g3x_ProdVect3P(A, B, C);
-  g3x_Normalize(&N);
-  return N;
+double g3x_ProdScal2P1V(G3Xpoint A, G3Xpoint B, G3Xvector U) { return g3x_ProdScal(g3x_Vector(A, B), U); }
+
+G3Xvector g3x_ProdVect2P1V(G3Xpoint A, G3Xpoint B, G3Xvector U) { return g3x_ProdVect(g3x_Vector(A, B), U); }
+
+G3Xvector g3x_ProdVect1V2P(G3Xvector U, G3Xpoint A, G3Xpoint B) { return g3x_ProdVect(U, g3x_Vector(A, B)); }
+
+G3Xvector g3x_NormalVector(G3Xvector U) {
+  g3x_Normalize(&U);
+  return U;
 }
+
+G3Xvector g3x_NormalVector2P(G3Xpoint A, G3Xpoint B) { return g3x_NormalVector(g3x_Vector(A, B)); }
 
 double g3x_Normalize(G3Xvector* V) {
   const double norm = g3x_Norm(*V);
@@ -114,6 +135,25 @@ double g3x_SinVect(G3Xvector U, G3Xvector V) {
   if (!(nn > 0.0)) return 0.0;
   const double s = g3x_Norm(g3x_ProdVect(U, V)) / nn;
   return MIN(s, 1.0);
+}
+
+// libg3x's trigonometric look-up tables: 720 values, one per half degree of [0, 2π).
+// Angles are truncated (not rounded) to the half degree below |angle|; sin takes the sign
+// of the angle back, cos is even. Same quantisation as libg3x, so shapes built with these
+// functions have the same vertices.
+bool g3x_InitTrigonometric(void) { return true; }
+
+double g3x_Idxcos(int idx) { return lut(idx).c; }
+double g3x_Idxsin(int idx) { return lut(idx).s; }
+
+double g3x_Radcos(double rad) { return lut(static_cast<long long>(std::fabs(rad) * kHalfDegreesPerRadian)).c; }
+double g3x_Radsin(double rad) {
+  return (rad < 0.0 ? -1.0 : 1.0) * lut(static_cast<long long>(std::fabs(rad) * kHalfDegreesPerRadian)).s;
+}
+
+double g3x_Degcos(double deg) { return lut(static_cast<long long>(std::fabs(deg) * 2.0)).c; }
+double g3x_Degsin(double deg) {
+  return (deg < 0.0 ? -1.0 : 1.0) * lut(static_cast<long long>(std::fabs(deg) * 2.0)).s;
 }
 
 void g3x_Vertex3dv(G3Xpoint P) { glVertex3d(P.x, P.y, P.z); }

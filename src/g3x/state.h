@@ -2,6 +2,7 @@
 // The state of a libg3x program on illum: one window (or headless drawing area), one camera,
 // one light, the callbacks and the controls, as libg3x keeps them in its modules' statics.
 
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct Control {
   bool* flag = nullptr;
   double min = 0, max = 1, mf = 1;
   void (*action)(void) = nullptr;
+  int id = -1;             // libg3x's number: scrollbars and buttons are counted apart
+  bool coloured = false;   // g3x_SetScrollColor
+  G3Xcolor colour{0, 0, 0, 0};
 };
 
 struct KeyAction {
@@ -65,12 +69,23 @@ struct State {
   G3Xlight light{};
 
   std::vector<Control> controls;
+  std::deque<double> anonymous;  // the values of the anonymous scrollbars (stable addresses)
+  int scrolls = 0, buttons = 0, switches = 0, popups = 0;  // how many of each, for their ids
+  int scrollWidth = 6;           // g3x_SetScrollWidth (libg3x: 3..12, default 6)
   std::vector<KeyAction> keys;
   std::vector<SpecialKey> specialKeys;
   std::vector<ControlParameter> parameters;
   std::size_t selectedParameter = 0;
   int pressedButton = -1;
+  int pressedSwitch = -1, pressedPopUp = -1;  // the last one used (g3x_GetSwitch, g3x_GetPopUp)
   bool quit = false;
+
+  // Mouse (6d/6e): the pointer in drawing-area pixels, (0,0) at the bottom left; the last
+  // left click in the drawing area, until g3x_GetClic takes it; the passive-move action.
+  G3Xpoint mousePos{0, 0, 0}, clicPos{0, 0, 0};
+  bool clic = false;
+  void (*mouseMoveAction)(G3Xpoint) = nullptr;
+  double mouseSpeed = 0.005;  // 6e: radians per pixel of a left drag
 
   /// The illum camera of the current g3x camera (gluLookAt(pos, tar, upv), gluPerspective).
   Camera camera() const;

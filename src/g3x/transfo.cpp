@@ -75,6 +75,10 @@ G3Xvector g3x_Mat_x_Vector(G3Xhmat A, G3Xvector V) {
   return g3x_Mat_x_Coord3d(A, V.x, V.y, V.z, 0.0);
 }
 
+G3Xcoord g3x_Mat_x_Coord2d(G3Xhmat A, double x, double y, double z, double delta) {
+  return g3x_Mat_x_Coord3d(A, x, y, z, delta);
+}
+
 G3Xpoint g3x_Mat_x_Point(G3Xhmat A, G3Xpoint P) { return g3x_Mat_x_Coord3d(A, P.x, P.y, P.z, 1.0); }
 
 G3Xhmat g3x_Mat_x_Mat(G3Xhmat A, G3Xhmat B) {

@@ -148,14 +148,30 @@ Image8 readDrawingArea() {
   return img;
 }
 
-void snapshot(const char* ext) {
+bool snapshot(const char* ext, const std::string& name, int w, int h) {
   try {
-    const std::string file = saveSnapshot(readDrawingArea(), state().name, ext);
+    Image8 img = readDrawingArea();
+    if (w > 0 && h > 0 && (w < img.width || h < img.height)) {  // the bottom-left w x h
+      Image8 crop;
+      crop.width = std::min(w, img.width);
+      crop.height = std::min(h, img.height);
+      crop.rgb.resize(static_cast<std::size_t>(crop.width) * crop.height * 3);
+      for (int y = 0; y < crop.height; ++y)
+        std::memcpy(&crop.rgb[static_cast<std::size_t>(y) * crop.width * 3],
+                    &img.rgb[(static_cast<std::size_t>(img.height - crop.height + y) * img.width) * 3],
+                    static_cast<std::size_t>(crop.width) * 3);
+      img = std::move(crop);
+    }
+    const std::string file = saveSnapshot(img, name, ext);
     std::fprintf(stderr, "[g3x] snapshot %s\n", file.c_str());
+    return true;
   } catch (const InputError& e) {
     warn(e.what());
+    return false;
   }
 }
+
+void snapshot(const char* ext) { snapshot(ext, state().name, 0, 0); }
 
 void printHelp() {
   const State& s = state();
@@ -255,6 +271,11 @@ void onChar(GLFWwindow*, unsigned int c) {
 void onButton(GLFWwindow* w, int button, int action, int) {
   glfwGetCursorPos(w, &gLastX, &gLastY);
   if (action == GLFW_PRESS && (ImGui::GetIO().WantCaptureMouse || gLastX >= state().width)) return;
+  if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) {  // g3x_GetClic
+    State& s = state();
+    s.clicPos = G3Xpoint{gLastX, s.height - gLastY, 0.0};
+    s.clic = true;
+  }
   if (button == GLFW_MOUSE_BUTTON_LEFT) gLeft = action == GLFW_PRESS;
   if (button == GLFW_MOUSE_BUTTON_MIDDLE) gMiddle = action == GLFW_PRESS;
   if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS) state().mouseMovesLight = !state().mouseMovesLight;
@@ -265,6 +286,11 @@ void onCursor(GLFWwindow*, double x, double y) {
   const float dx = static_cast<float>(x - gLastX), dy = static_cast<float>(y - gLastY);
   gLastX = x;
   gLastY = y;
+  s.mousePos = G3Xpoint{x, s.height - y, 0.0};
+  if (!gLeft && !gMiddle) {
+    if (s.mouseMoveAction && x < s.width) s.mouseMoveAction(s.mousePos);
+    return;
+  }
   if (gLeft && s.mouseMovesLight) {
     PointLight l;
     l.position = glm::vec3(s.light.pos.x, s.light.pos.y, s.light.pos.z);
@@ -272,9 +298,7 @@ void onCursor(GLFWwindow*, double x, double y) {
     g3x_SetLightCartesian(G3Xpoint{l.position.x, l.position.y, l.position.z});
   } else if (gLeft) {
     // 6e: θ = θ0 − 0.005·dx, φ = φ0 + 0.005·dy about the target.
-    Orbit o{static_cast<float>(s.cam.theta), static_cast<float>(s.cam.phi), static_cast<float>(s.cam.dist)};
-    o.drag(dx, dy);
-    g3x_SetCameraSpheric3(o.theta, o.phi, s.cam.dist);
+    g3x_SetCameraSpheric3(s.cam.theta - s.mouseSpeed * dx, s.cam.phi + s.mouseSpeed * dy, s.cam.dist);
   } else if (gMiddle) {
     Camera c = s.camera();
     panCamera(c, dx, dy, s.height);
@@ -303,6 +327,7 @@ void drawControls(int windowWidth, int windowHeight) {
   for (std::size_t i = 0; i < s.controls.size(); ++i) {
     Control& c = s.controls[i];
     ImGui::PushID(static_cast<int>(i));
+    if (c.coloured) ImGui::PushStyleColor(ImGuiCol_SliderGrab, ImVec4(c.colour.r, c.colour.g, c.colour.b, 1.0f));
     switch (c.kind) {
       case Control::Kind::ScrollH:
       case Control::Kind::ScrollV:
@@ -313,14 +338,20 @@ void drawControls(int windowWidth, int windowHeight) {
           ImGui::SliderInt(c.name.c_str(), c.i, lo, hi);
         }
         break;
-      case Control::Kind::Switch: ImGui::Checkbox(c.name.c_str(), c.flag); break;
+      case Control::Kind::Switch:
+        if (ImGui::Checkbox(c.name.c_str(), c.flag)) s.pressedSwitch = c.id;
+        break;
       case Control::Kind::Button:
-        if (ImGui::Button(c.name.c_str())) s.pressedButton = static_cast<int>(i);
+        if (ImGui::Button(c.name.c_str())) s.pressedButton = c.id;
         break;
       case Control::Kind::PopUp:
-        if (ImGui::Button(c.name.c_str())) c.action();
+        if (ImGui::Button(c.name.c_str())) {
+          s.pressedPopUp = c.id;
+          c.action();
+        }
         break;
     }
+    if (c.coloured) ImGui::PopStyleColor();
     if (!c.info.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.info.c_str());
     ImGui::PopID();
   }
@@ -532,5 +563,46 @@ int g3x_GetPixWidth(void) { return state().width; }
 int g3x_GetPixHeight(void) { return state().height; }
 void g3x_AutoSnap_png(void) { illum::g3x::snapshot("png"); }
 void g3x_AutoSnap_jpg(void) { illum::g3x::snapshot("jpg"); }
+
+bool g3x_Snapshot(const char* format, const char* basename, int w, int h) {
+  const std::string f = format ? format : "";
+  if (f != "png" && f != "jpg" && f != "jpeg") {
+    illum::g3x::warn("g3x_Snapshot: format \"" + f + "\" is not supported (png or jpg)");
+    return false;
+  }
+  const std::string name = basename && *basename ? basename : state().name;
+  return illum::g3x::snapshot(f == "png" ? "png" : "jpg", name, w, h);
+}
+
+void g3x_AutoStartVideo(void) {
+  illum::g3x::warn("g3x_AutoStartVideo: video recording is not supported; the animation starts");
+  state().running = true;
+}
+
+void g3x_Refresh(void) {}  // every frame is drawn anyway
+void g3x_Show(void) {}
+void g3x_Stop(void) { state().running = false; }
+void g3x_Continue(void) { state().running = true; }
+bool g3x_Running(void) { return state().running; }
+void g3x_SetAutoDisplay(bool) {}  // obsolete in libg3x: nothing to do
+void g3x_ToggleAutoDisplay(void) {}
+
+double g3x_GetMouseSpeed(void) { return state().mouseSpeed; }
+void g3x_SetMouseSpeed(double speed) {
+  if (!(speed > 0.0)) {
+    illum::g3x::warn("g3x_SetMouseSpeed: the speed must be positive (ignored)");
+    return;
+  }
+  state().mouseSpeed = speed;
+}
+
+void g3x_SetMouseMoveAction(void (*action)(G3Xpoint)) { state().mouseMoveAction = action; }
+G3Xpoint g3x_GetMousePosition(void) { return state().mousePos; }
+G3Xpoint* g3x_GetClic(void) {
+  illum::g3x::State& s = state();
+  if (!s.clic) return nullptr;
+  s.clic = false;
+  return &s.clicPos;
+}
 
 }  // extern "C"

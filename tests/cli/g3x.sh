@@ -83,6 +83,38 @@ grep -q G3X_FRAMES err.txt || { echo "FAIL: G3X_FRAMES message"; fail=1; }
 env -u DISPLAY -u WAYLAND_DISPLAY ./sphere_c99 2>err.txt && { echo "FAIL: ran without a display"; fail=1; }
 grep -q "G3X_SNAPSHOT" err.txt || { echo "FAIL: the no-display message should suggest G3X_SNAPSHOT"; cat err.txt; fail=1; }
 
+# The rest of the API, checked from inside a program (C99 and as C++), and the 6e text box's
+# colours read back: libg3x's G3Xrb = (.50, .12, .12) inside, a white border of 2 pixels.
+cc -std=c99 -Wall -Wextra -Werror "$progs/api_more.c" $flags -o api_more || { echo "FAIL: api_more.c as C99"; fail=1; }
+c++ -x c++ -std=c++17 -Wall -Wextra -Werror "$progs/api_more.c" -x none $flags -o api_more_cpp \
+  || { echo "FAIL: api_more.c as C++"; fail=1; }
+for p in api_more api_more_cpp; do
+  [ -x $p ] || continue
+  rm -f apisnap-*.png
+  G3X_SNAPSHOT=$p.png G3X_FRAMES=2 ./$p >$p.txt 2>$p.err || { echo "FAIL: $p exit"; cat $p.err; fail=1; }
+  grep FAIL $p.txt && fail=1
+  grep -q "0 failure" $p.txt || { echo "FAIL: $p did not finish"; cat $p.txt; fail=1; }
+  grep -q 'format "gif" is not supported' $p.err || { echo "FAIL: $p: no message for gif"; fail=1; }
+  PYTHONPATH="$src/tests/cli" python3 - $p.png apisnap-*.00.png <<'PY' || fail=1
+import sys
+from png import read
+w, h, rows = read(sys.argv[1])[:3]
+px = lambda x, y: tuple(rows[h - 1 - y][3 * x:3 * x + 3])  # (x, y) from the bottom left
+bad = []
+# g3x_StaticTextBox(20, 40, margin 6, white, G3Xrb, border 2): baseline 4 below y = 36, the box
+# from x = 20 - 8 and y = 36 - 4 (descent) - 8 upwards.
+if px(15, 27) != (128, 31, 31): bad.append("box background %s, not G3Xrb (128, 31, 31)" % (px(15, 27),))
+if px(12, 24) != (255, 255, 255) or px(13, 30) != (255, 255, 255): bad.append("box border %s" % (px(12, 24),))
+if px(5, 5) != (0, 0, 0): bad.append("outside the box %s" % (px(5, 5),))
+# The 6e text, right-aligned at x = 310, in yellow: some (255, 255, 0) pixels left of it.
+yellow = sum(1 for y in range(h - 60, h - 10) for x in range(200, 312) if px(x, y) == (255, 255, 0))
+if yellow < 30: bad.append("g3x_StaticPrint drew %d yellow pixels" % yellow)
+sw, sh = read(sys.argv[2])[:2]
+if (sw, sh) != (64, 32): bad.append("g3x_Snapshot(png, 64, 32) wrote %dx%d" % (sw, sh))
+if bad: print("FAIL: api_more: " + "; ".join(bad)); sys.exit(1)
+PY
+done
+
 # The window under Xvfb: libg3x's mouse and keys, a key action, a snapshot, ESC runs exit().
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   cc -std=c99 "$progs/interactive.c" $flags -o interactive || { echo "FAIL: interactive.c"; exit 1; }
@@ -133,8 +165,15 @@ if vals.get("bkg") != "1.000": bad.append("ctrl+w bkg " + str(vals.get("bkg")))
 if vals.get("presses") != "3": bad.append("key action presses " + str(vals.get("presses")))
 if not float(vals.get("level", 0)) > 0.9: bad.append("scrollbar level " + str(vals.get("level")))
 if vals.get("flag") != "1": bad.append("switch flag " + str(vals.get("flag")))
+if vals.get("switched") != "0": bad.append("g3x_GetSwitch " + str(vals.get("switched")))
+# The pointer at (200, 150) from the top-left of the 400x300 area is (200, 150) from the
+# bottom left; one left click in the drawing area (the others hit the controls' strip).
+if vals.get("clics") != "1" or (vals.get("clicx"), vals.get("clicy")) != ("200", "150"):
+    bad.append("g3x_GetClic %s at (%s, %s)" % (vals.get("clics"), vals.get("clicx"), vals.get("clicy")))
+if int(vals.get("moves", 0)) < 1 or (vals.get("movex"), vals.get("movey")) != ("200", "150"):
+    bad.append("mouse-move action %s, last (%s, %s)" % (vals.get("moves"), vals.get("movex"), vals.get("movey")))
 if bad: print("FAIL: window input: " + "; ".join(bad)); sys.exit(1)
-print("ok: drag, wheel, X/z, a key action, ctrl+w, a scrollbar, a switch and ESC behave as libg3x's")
+print("ok: drag, wheel, X/z, a key action, ctrl+w, a scrollbar, a switch, clicks, the mouse-move action and ESC behave as libg3x's")
 PY
     ls interactive-*.00.png >/dev/null 2>&1 || { echo "FAIL: ctrl+p snapshot <name>-YYMMDD-HHMM.NN.png"; ls; fail=1; }
   fi

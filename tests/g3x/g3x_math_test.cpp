@@ -11,6 +11,7 @@
 // After the system headers: the g3x headers define short macros (PI, MIN, a00, c00, ...).
 #include "g3x/g3x_colors.h"
 #include "g3x/g3x_geom.h"
+#include "g3x/g3x_tools.h"
 #include "g3x/g3x_transfo.h"
 
 namespace {
@@ -66,9 +67,15 @@ G3Xhmat glRotate(double a, double x, double y, double z) {
 
 TEST(G3xTypes, Macros) {
   EXPECT_DOUBLE_EQ(PI, std::acos(-1.0));
-  EXPECT_DOUBLE_EQ(DegToRad(180.0), PI);
-  EXPECT_DOUBLE_EQ(DegToRad(90), PI / 2);
-  EXPECT_DOUBLE_EQ(RadToDeg(PI / 4), 45.0);
+  // Constants to multiply by, as in libg3x (angle * DegToRad).
+  EXPECT_NEAR(180.0 * DegToRad, PI, 1e-13);
+  EXPECT_NEAR(90 * DegToRad, PI / 2, 1e-13);
+  EXPECT_NEAR(PI / 4 * RadToDeg, 45.0, 1e-12);
+  EXPECT_NEAR(PI_2, PI / 2, 1e-15);
+  EXPECT_NEAR(PI_4, PI / 4, 1e-15);
+  EXPECT_NEAR(Racin2, std::sqrt(2.0), 1e-14);
+  static_assert(sizeof(uchar) == 1 && sizeof(ushort) == 2 && sizeof(uint) == 4, "libg3x's types");
+  static_assert(sizeof(ulint) == sizeof(unsigned long), "ulint");
   EXPECT_EQ(SQR(3), 9);
   EXPECT_EQ(SQR(1 + 2), 9);  // the argument is parenthesised
   EXPECT_EQ(MIN(2, -3), -3);
@@ -121,14 +128,29 @@ TEST(G3xGeom, Products) {
   // AB = (1,2,3) = U, AC = (4,5,6) = V.
   EXPECT_DOUBLE_EQ(g3x_ProdScal3P(A, B, C), 32);
   expectCoord(g3x_ProdVect3P(A, B, C), -3, 6, -3);
-  const double s = 1 / std::sqrt(6.0);
-  expectCoord(g3x_NormalVector(A, B, C), -s, 2 * s, -s);
-  // The unit normal of a triangle in the plane z = 2, counter-clockwise seen from +z.
-  expectCoord(g3x_NormalVector(g3x_Point(0, 0, 2), g3x_Point(3, 0, 2), g3x_Point(0, 5, 2)), 0, 0,
-              1);
-  // Degenerate (collinear) triangle: the zero vector, no NaN.
-  expectCoord(g3x_NormalVector(g3x_Point(0, 0, 0), g3x_Point(1, 1, 1), g3x_Point(2, 2, 2)), 0, 0,
-              0);
+  // AB.U, AB x U, U x AB with AB = (1,2,3), U = (0,0,1).
+  EXPECT_DOUBLE_EQ(g3x_ProdScal2P1V(A, B, Z), 3);
+  expectCoord(g3x_ProdVect2P1V(A, B, Z), 2, -1, 0);
+  expectCoord(g3x_ProdVect1V2P(Z, A, B), -2, 1, 0);
+  // 6d's g3x_NormalVector(U) = U/|U| and g3x_NormalVector2P(A, B) = AB/|AB|.
+  expectCoord(g3x_NormalVector(g3x_Vector3d(0, 3, -4)), 0, 0.6, -0.8);
+  const double s = 1 / std::sqrt(14.0);
+  expectCoord(g3x_NormalVector2P(A, B), s, 2 * s, 3 * s);
+  // A zero vector stays zero, no NaN.
+  expectCoord(g3x_NormalVector(g3x_Vector3d(0, 0, 0)), 0, 0, 0);
+  expectCoord(g3x_NormalVector2P(A, A), 0, 0, 0);
+  // The old macro forms.
+  expectCoord(G3Xmilieu(A, B), 1.5, 2, 2.5);
+  expectCoord(G3Xdefvector(A, B), 1, 2, 3);
+  expectCoord(G3Xaddvector(U, V), 5, 7, 9);
+  expectCoord(G3Xdifvector(U, V), -3, -3, -3);
+  expectCoord(G3Xmulvector(U, 2), 2, 4, 6);
+  expectCoord(G3Xpointplusvector(A, U), 2, 3, 4);
+  EXPECT_DOUBLE_EQ(G3Xsqrdist(A, B), 14);
+  EXPECT_DOUBLE_EQ(G3Xdist(A, B), std::sqrt(14.0));
+  EXPECT_DOUBLE_EQ(G3Xsqrnorm(U), 14);
+  EXPECT_DOUBLE_EQ(G3Xnorm(V), std::sqrt(77.0));
+  EXPECT_DOUBLE_EQ(G3Xprodscal(U, V), 32);
 }
 
 TEST(G3xGeom, NormsAndDistances) {
@@ -170,29 +192,77 @@ TEST(G3xGeom, CosAndSinOfTwoVectors) {
   EXPECT_NEAR(g3x_CosVect(P, g3x_mapscal3(P, 3)), 1.0, kEps);
 }
 
-TEST(G3xGeom, RandomVectorStaysInTheBallAndFollowsRand) {
+TEST(G3xGeom, RandomVectorIsLibg3xsCubeOfRandCalls) {
+  // libg3x 6d: each component is g3x_Rand_MinMax(-m, m) = m (1 - 2 rand() / (RAND_MAX + 1)),
+  // x, y, z in turn; the same rand() sequence gives the same vector.
+  std::srand(42);
+  const double r1 = std::rand(), r2 = std::rand(), r3 = std::rand();
+  std::srand(42);
+  const G3Xvector a = g3x_RandomVector(2.0);
+  const double k = 1.0 / (1.0 + RAND_MAX);
+  expectCoord(a, 2.0 * (1 - 2 * r1 * k), 2.0 * (1 - 2 * r2 * k), 2.0 * (1 - 2 * r3 * k), 1e-15);
+  // Uniform in the cube [-m, m]^3: π/6 of the draws fall in the inscribed ball; mean 0 (std of
+  // the mean of one component ~ m / sqrt(3 n) = 0.023).
   std::srand(1234);
+  int inBall = 0;
   double sum[3] = {0, 0, 0};
-  int outerHalf = 0;
   const int n = 4000;
   for (int i = 0; i < n; ++i) {
     const G3Xvector V = g3x_RandomVector(2.5);
-    const double norm = g3x_Norm(V);
-    ASSERT_LE(norm, 2.5 + kEps);
-    if (norm > 1.25) ++outerHalf;
+    ASSERT_LE(g3x_NormL2(V), 2.5);
+    if (g3x_Norm(V) <= 2.5) ++inBall;
     sum[0] += V.x, sum[1] += V.y, sum[2] += V.z;
   }
-  // Uniform in the ball: 7/8 of the volume is beyond half the radius; mean 0 (std of the mean of
-  // one component ~ 2.5/sqrt(5 n) = 0.018).
-  EXPECT_NEAR(static_cast<double>(outerHalf) / n, 0.875, 0.03);
-  for (double s : sum) EXPECT_NEAR(s / n, 0.0, 0.1);
-  // Reproducible with srand().
-  std::srand(42);
-  const G3Xvector a = g3x_RandomVector(1.0);
-  std::srand(42);
-  const G3Xvector b = g3x_RandomVector(1.0);
-  expectCoord(a, b.x, b.y, b.z, 0.0);
-  EXPECT_GT(g3x_Norm(a), 0.0);
+  EXPECT_NEAR(static_cast<double>(inBall) / n, PI / 6, 0.03);
+  for (double m : sum) EXPECT_NEAR(m / n, 0.0, 0.1);
+}
+
+TEST(G3xTools, RandomValuesFollowLibg3xsFormula) {
+  const double k = 1.0 / (1.0 + RAND_MAX);
+  std::srand(7);
+  const double r1 = std::rand(), r2 = std::rand(), r3 = std::rand();
+  std::srand(7);
+  EXPECT_DOUBLE_EQ(g3x_Rand_Delta(2.0, 10.0), 2.0 + 10.0 * (1 - 2 * r1 * k));
+  EXPECT_DOUBLE_EQ(g3x_Rand_Percent(2.0, 0.1), 2.0 * (1 + 0.1 * (1 - 2 * r2 * k)));
+  EXPECT_DOUBLE_EQ(g3x_Rand_MinMax(2.0, 10.0), 6.0 + 4.0 * (1 - 2 * r3 * k));
+  for (int i = 0; i < 1000; ++i) {
+    const double v = g3x_Rand_MinMax(-1.0, 3.0);
+    ASSERT_GT(v, -1.0);
+    ASSERT_LE(v, 3.0);
+  }
+}
+
+TEST(G3xTools, TimersAndClock) {
+  EXPECT_STREQ(g3x_Chrono(true), "real. : 00:00:00");  // the first call starts the count
+  EXPECT_EQ(std::string(g3x_ProcTimer(false)).rfind("proc. : 00:00:", 0), 0u);
+  G3Xclock c;
+  g3x_GetTime(&c);
+  EXPECT_LT(c.hh, 24u);
+  EXPECT_LT(c.mm, 60u);
+  EXPECT_LT(c.ss, 61u);
+  EXPECT_LT(c.ms, 1000u);
+  EXPECT_EQ(c.cs, c.ms / 10);
+  EXPECT_EQ(c.ds, c.cs / 10);
+  EXPECT_EQ(g3x_tempo(0.001), 0);
+}
+
+TEST(G3xGeom, TrigonometricTablesAsLibg3x) {
+  // 720 entries, one per half degree; Idx wraps modulo 720.
+  EXPECT_DOUBLE_EQ(g3x_Idxcos(0), 1.0);
+  EXPECT_DOUBLE_EQ(g3x_Idxsin(180), std::sin(PI / 2));
+  EXPECT_DOUBLE_EQ(g3x_Idxcos(120), std::cos(PI / 3));
+  EXPECT_DOUBLE_EQ(g3x_Idxcos(720 + 120), std::cos(PI / 3));
+  // Degrees: the half degree below |deg|; sin takes the sign back.
+  EXPECT_DOUBLE_EQ(g3x_Degcos(60.0), std::cos(120 * PI / 360));
+  EXPECT_DOUBLE_EQ(g3x_Degcos(60.4), std::cos(120 * PI / 360));  // truncated, not rounded
+  EXPECT_DOUBLE_EQ(g3x_Degcos(-60.0), std::cos(120 * PI / 360));
+  EXPECT_DOUBLE_EQ(g3x_Degsin(-30.0), -std::sin(60 * PI / 360));
+  // Radians: index (int)(|rad| 114.591559026), libg3x's constant just under 360/π, so
+  // exactly 1° lands on the entry of 0.5°.
+  EXPECT_DOUBLE_EQ(g3x_Radcos(PI / 180), std::cos(PI / 360));
+  EXPECT_DOUBLE_EQ(g3x_Radsin(-PI / 2), -std::sin(179 * PI / 360));
+  EXPECT_DOUBLE_EQ(g3x_Radcos(0.3), std::cos(34 * PI / 360));  // 0.3 rad = 34.377 half degrees
+  EXPECT_TRUE(g3x_InitTrigonometric());
 }
 
 TEST(G3xGeom, OpenGLWrappersExist) {
@@ -391,7 +461,7 @@ TEST(G3xTransfo, PrintAndTranspose) {
 
 // The named colours are usable in C++ constant expressions.
 static_assert(G3Xr.r == 1.f && G3Xr.g == 0.f && G3Xr.a == 0.f, "G3Xr");
-static_assert(G3Xgd.g == 0.125f && G3Xr_a.a == 0.75f, "suffixes");
+static_assert(G3Xgd.g == 0.12f && G3Xgd.r == 0.06f && G3Xr_a.a == 0.75f, "suffixes");
 
 TEST(G3xColors, NamedColours) {
   expectColor(G3Xw, 1, 1, 1, 0);
@@ -403,52 +473,59 @@ TEST(G3xColors, NamedColours) {
   expectColor(G3Xb, 0, 0, 1, 0);
   expectColor(G3Xm, 1, 0, 1, 0);
   expectColor(G3Xk, 0, 0, 0, 0);
-  // Intensity suffixes a/b/c/d scale every channel by .75/.5/.25/.125.
+  // libg3x 6d's intensity levels a/b/c/d: a channel at 1 becomes .75/.50/.25/.12, one at 0
+  // becomes 0/.12/.12/.06 (its table, value for value).
   expectColor(G3Xra, 0.75f, 0, 0, 0);
-  expectColor(G3Xgd, 0, 0.125f, 0, 0);
+  expectColor(G3Xrb, 0.50f, 0.12f, 0.12f, 0);
+  expectColor(G3Xgd, 0.06f, 0.12f, 0.06f, 0);
   expectColor(G3Xwb, 0.5f, 0.5f, 0.5f, 0);
-  expectColor(G3Xcc, 0, 0.25f, 0.25f, 0);
-  expectColor(G3Xob, 0.5f, 0.25f, 0, 0);
-  expectColor(G3Xmd, 0.125f, 0, 0.125f, 0);
+  expectColor(G3Xwd, 0.12f, 0.12f, 0.12f, 0);
+  expectColor(G3Xcc, 0.12f, 0.25f, 0.25f, 0);
+  expectColor(G3Xmd, 0.12f, 0.06f, 0.12f, 0);
   // Alpha suffixes _a/_b/_c = alpha .75/.5/.25, also after an intensity suffix.
   expectColor(G3Xr_a, 1, 0, 0, 0.75f);
   expectColor(G3Xb_b, 0, 0, 1, 0.5f);
   expectColor(G3Xg_c, 0, 1, 0, 0.25f);
   expectColor(G3Xk_a, 0, 0, 0, 0.75f);
+  expectColor(G3Xo_c, 1, 0.5f, 0, 0.25f);
   expectColor(G3Xya_b, 0.75f, 0.75f, 0, 0.5f);
-  expectColor(G3Xwd_c, 0.125f, 0.125f, 0.125f, 0.25f);
-  // Every base colour, every suffix: intensity = mapscal4(base, k), alpha replaced.
-  const G3Xcolor base[] = {G3Xw, G3Xr, G3Xo, G3Xy, G3Xg, G3Xc, G3Xb, G3Xm, G3Xk};
-  const G3Xcolor a[] = {G3Xwa, G3Xra, G3Xoa, G3Xya, G3Xga, G3Xca, G3Xba, G3Xma, G3Xka};
-  const G3Xcolor b[] = {G3Xwb, G3Xrb, G3Xob, G3Xyb, G3Xgb, G3Xcb, G3Xbb, G3Xmb, G3Xkb};
-  const G3Xcolor c[] = {G3Xwc, G3Xrc, G3Xoc, G3Xyc, G3Xgc, G3Xcc, G3Xbc, G3Xmc, G3Xkc};
-  const G3Xcolor d[] = {G3Xwd, G3Xrd, G3Xod, G3Xyd, G3Xgd, G3Xcd, G3Xbd, G3Xmd, G3Xkd};
-  const G3Xcolor ta[] = {G3Xw_a, G3Xr_a, G3Xo_a, G3Xy_a, G3Xg_a, G3Xc_a, G3Xb_a, G3Xm_a, G3Xk_a};
-  const G3Xcolor tb[] = {G3Xw_b, G3Xr_b, G3Xo_b, G3Xy_b, G3Xg_b, G3Xc_b, G3Xb_b, G3Xm_b, G3Xk_b};
-  const G3Xcolor tc[] = {G3Xw_c, G3Xr_c, G3Xo_c, G3Xy_c, G3Xg_c, G3Xc_c, G3Xb_c, G3Xm_c, G3Xk_c};
-  for (int i = 0; i < 9; ++i) {
+  expectColor(G3Xwd_c, 0.12f, 0.12f, 0.12f, 0.25f);
+  // Every colour with levels, every suffix.
+  const G3Xcolor base[] = {G3Xw, G3Xr, G3Xy, G3Xg, G3Xc, G3Xb, G3Xm};
+  const G3Xcolor a[] = {G3Xwa, G3Xra, G3Xya, G3Xga, G3Xca, G3Xba, G3Xma};
+  const G3Xcolor b[] = {G3Xwb, G3Xrb, G3Xyb, G3Xgb, G3Xcb, G3Xbb, G3Xmb};
+  const G3Xcolor c[] = {G3Xwc, G3Xrc, G3Xyc, G3Xgc, G3Xcc, G3Xbc, G3Xmc};
+  const G3Xcolor d[] = {G3Xwd, G3Xrd, G3Xyd, G3Xgd, G3Xcd, G3Xbd, G3Xmd};
+  const G3Xcolor ta[] = {G3Xw_a, G3Xr_a, G3Xy_a, G3Xg_a, G3Xc_a, G3Xb_a, G3Xm_a};
+  const G3Xcolor tb[] = {G3Xw_b, G3Xr_b, G3Xy_b, G3Xg_b, G3Xc_b, G3Xb_b, G3Xm_b};
+  const G3Xcolor tc[] = {G3Xw_c, G3Xr_c, G3Xy_c, G3Xg_c, G3Xc_c, G3Xb_c, G3Xm_c};
+  const G3Xcolor bd_c[] = {G3Xwd_c, G3Xrd_c, G3Xyd_c, G3Xgd_c, G3Xcd_c, G3Xbd_c, G3Xmd_c};
+  for (int i = 0; i < 7; ++i) {
     const G3Xcolor B = base[i];
     const struct {
       G3Xcolor got;
-      float k;
-    } scaled[] = {{a[i], .75f}, {b[i], .5f}, {c[i], .25f}, {d[i], .125f}};
-    for (const auto& s : scaled) expectColor(s.got, s.k * B.r, s.k * B.g, s.k * B.b, 0, 0);
+      float hi, lo;
+    } levels[] = {{a[i], .75f, 0.f}, {b[i], .50f, .12f}, {c[i], .25f, .12f}, {d[i], .12f, .06f}};
+    auto level = [](float channel, float hi, float lo) { return channel == 1.f ? hi : lo; };
+    for (const auto& l : levels)
+      expectColor(l.got, level(B.r, l.hi, l.lo), level(B.g, l.hi, l.lo), level(B.b, l.hi, l.lo), 0, 0);
     expectColor(ta[i], B.r, B.g, B.b, .75f, 0);
     expectColor(tb[i], B.r, B.g, B.b, .5f, 0);
     expectColor(tc[i], B.r, B.g, B.b, .25f, 0);
+    expectColor(bd_c[i], d[i].r, d[i].g, d[i].b, .25f, 0);
   }
 }
 
 TEST(G3xColors, Arithmetic) {
   const G3Xcolor c = {0.2f, 0.4f, 0.8f, 0.5f}, m = {0.5f, 0.25f, 1.0f, 0.5f};
-  expectColor(g3x_mapscal4(c, 0.5f), 0.1f, 0.2f, 0.4f, 0.5f);  // alpha kept
+  expectColor(g3x_mapscal4(c, 0.5f), 0.1f, 0.2f, 0.4f, 0.25f);  // alpha scaled too (libg3x)
   expectColor(g3x_mapscal4(G3Xo, 2.0f), 2, 1, 0, 0);           // no clamping
   expectColor(g3x_mapvect4(c, m), 0.1f, 0.1f, 0.8f, 0.25f);
   expectColor(g3x_Color_NegRGB(c), 0.8f, 0.6f, 0.2f, 0.5f);
   expectColor(g3x_Color_NegRGB(G3Xr_a), 0, 1, 1, 0.75f);
   expectColor(g3x_Color_NegRGBA(G3Xr_a), 0, 1, 1, 0.25f);
   EXPECT_NEAR(g3x_ColorDist(c, m), 0.3, 1e-6);           // |0.2-0.5| is the largest
-  EXPECT_NEAR(g3x_ColorDist(G3Xr, G3Xr_a), 0.75, 1e-6);  // alpha counts
+  EXPECT_EQ(g3x_ColorDist(G3Xr, G3Xr_a), 0.0);  // RGB only: alpha does not count
   EXPECT_NEAR(g3x_ColorDist(G3Xw, G3Xk), 1.0, 1e-6);
   EXPECT_EQ(g3x_ColorDist(G3Xo, G3Xo), 0.0);
 }
@@ -479,7 +556,7 @@ TEST(G3xColors, KnownHues) {
   expectColor(g3x_rgba_hsva_4fv(G3Xb), 2.f / 3, 1, 1, 0);
   expectColor(g3x_rgba_hsva_4fv(G3Xo), 1.f / 12, 1, 1, 0);
   expectColor(g3x_rgba_hsva_4fv(G3Xm), 5.f / 6, 1, 1, 0);
-  expectColor(g3x_rgba_hsva_4fv(G3Xrb), 0, 1, 0.5f, 0);
+  expectColor(g3x_rgba_hsva_4fv(G3Xrb), 0, 0.76f, 0.5f, 0);  // (.5, .12, .12): s = .38 / .5
   expectColor(g3x_rgba_hsva_4fv(G3Xwb), 0, 0, 0.5f, 0);  // grey: h = s = 0
   expectColor(g3x_rgba_hsva_4fv(G3Xk), 0, 0, 0, 0);
   expectColor(g3x_rgba_hsva_4fv({0.6f, 0.8f, 0.4f, 1}), 0.25f, 0.5f, 0.8f, 1);
@@ -523,24 +600,29 @@ TEST(G3xColors, ColourMaps) {
   g3x_ColorMapHSV360(map, 0);  // nothing written
   expectColor(map[0], 1, 1, 1, 0);
 
-  g3x_ColorMapHSV360_va(map, 3, 0.5f, 0.25f);
+  // libg3x's ramp maps: h = 6 i / n, sector k = (int)h, x = (h - k)^2 (times v).
+  g3x_ColorMapHSV360_va(map, 3, 0.5f, 0.25f);  // h = 0, 2, 4: x = 0
   expectColor(map[0], 0.5f, 0, 0, 0.25f);
   expectColor(map[1], 0, 0.5f, 0, 0.25f);
   expectColor(map[2], 0, 0, 0.5f, 0.25f);
+  g3x_ColorMapHSV360_va(map, 4, 1.f, 0.f);  // h = 0, 1.5, 3, 4.5: x = 0, .25, 0, .25
+  expectColor(map[1], 0.75f, 1, 0, 0);    // (1 - x, 1, 0)
+  expectColor(map[2], 0, 1, 1, 0);        // (0, 1 - x, 1)
+  expectColor(map[3], 0.25f, 0, 1, 0);    // (x, 0, 1)
 
-  G3Xcolor ref[5];
-  g3x_ColorMapHSV360(ref, 5);
-  g3x_ColorMapHSV360_interv(map, 5, 0.f, 1.f);  // the whole wheel = HSV360
-  for (int i = 0; i < 5; ++i) expectColor(map[i], ref[i].r, ref[i].g, ref[i].b, ref[i].a);
-  g3x_ColorMapHSV360_interv(map, 2, 1.f / 3, 2.f / 3);  // green, then cyan (half-way to blue)
-  expectColor(map[0], 0, 1, 0, 0);
-  expectColor(map[1], 0, 1, 1, 0);
-
-  g3x_ColorMapHSV360_modulate(map, 4);  // values 1, .75, 1, .75
+  // _interv: h = 6 (min + (i / (n max) - min)), min cancels (libg3x's formula).
+  g3x_ColorMapHSV360_interv(map, 2, 1.f / 3, 2.f / 3);  // h = 0, 4.5
   expectColor(map[0], 1, 0, 0, 0);
-  expectColor(map[1], 0.375f, 0.75f, 0, 0);
+  expectColor(map[1], 0.25f, 0, 1, 0, 1e-5f);
+  g3x_ColorMapHSV360_interv(map, 5, 0.f, 1.f);  // h = 1.2 for i = 1: x = .04 in sector 1
+  expectColor(map[1], 0.96f, 1, 0, 0, 1e-5f);
+
+  // _modulate: x replaced by mod_func(x).
+  g3x_ColorMapHSV360_modulate(map, 4, [](float x) { return std::sqrt(x); });
+  expectColor(map[0], 1, 0, 0, 0);
+  expectColor(map[1], 0.5f, 1, 0, 0);  // x = sqrt(.25)
   expectColor(map[2], 0, 1, 1, 0);
-  expectColor(map[3], 0.375f, 0, 0.75f, 0);
+  expectColor(map[3], 0.5f, 0, 1, 0);
 
   g3x_SetIndexColor(map, 2, G3Xo_b);
   expectColor(map[2], 1, 0.5f, 0, 0.5f);

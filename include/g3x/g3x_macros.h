@@ -1,0 +1,3 @@
+/* g3x_macros.h -- a module header of libg3x that course programs include; here everything it
+   declared is in g3x.h (see docs/g3x.md for what is covered). */
+#include "g3x.h"
