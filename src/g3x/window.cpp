@@ -59,6 +59,16 @@ void defaults(State& s) {
   s.light.dx = s.light.dy = s.light.dz = 0.125;
 }
 
+// The program's exit function, once: at the end of the loop, from g3x_Quit, or (as libg3x 6e,
+// which registers it with atexit) when the program calls exit() itself.
+void runExit() {
+  static bool done = false;
+  State& s = state();
+  if (done || !s.exit) return;
+  done = true;
+  s.exit();
+}
+
 void setCallback(void (*&slot)(void), void (*f)(void), const char* fn) {
   State& s = state();
   if (s.started) {
@@ -391,7 +401,7 @@ int runHeadless(const char* out) {
     }
     glFinish();
     writePng(readDrawingArea(), out);
-    if (s.exit) s.exit();
+    runExit();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &color);
@@ -474,7 +484,7 @@ int runWindow() {
     }
     glfwSwapBuffers(gWindow);
   }
-  if (s.exit) s.exit();
+  runExit();
   ImGui_ImplOpenGL2_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -530,6 +540,7 @@ int g3x_MainStart(void) {
   }
   if (!s.draw) illum::g3x::warn("g3x_MainStart: no draw function set");
   s.started = true;
+  std::atexit(illum::g3x::runExit);
   if (const char* m = std::getenv("G3X_MODEL")) {
     if (std::strcmp(m, "course") == 0) s.courseModel = true;
     else if (*m && std::strcmp(m, "opengl") != 0)
@@ -546,7 +557,7 @@ void g3x_Quit(void) {
     s.quit = true;  // the loop ends, runs the exit function and closes the window
     return;
   }
-  if (s.exit) s.exit();
+  illum::g3x::runExit();
   std::exit(0);
 }
 

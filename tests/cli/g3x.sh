@@ -115,6 +115,27 @@ if bad: print("FAIL: api_more: " + "; ".join(bad)); sys.exit(1)
 PY
 done
 
+# The exit function also runs when the program calls exit() itself (libg3x 6e registers it
+# with atexit), once.
+cat > exits.c <<'C'
+#include <g3x.h>
+static void quit(void) { printf("quit ran\n"); }
+static void init(void) { exit(3); }
+static void draw(void) {}
+int main(int argc, char** argv) {
+  (void)argc;
+  g3x_InitWindow(*argv, 64, 64);
+  g3x_SetInitFunction(init);
+  g3x_SetDrawFunction(draw);
+  g3x_SetExitFunction(quit);
+  return g3x_MainStart();
+}
+C
+cc -std=c99 -Wall -Wextra -Werror exits.c $flags -o exits || { echo "FAIL: exits.c"; fail=1; }
+G3X_SNAPSHOT=exits.png ./exits >exits.txt; rc=$?
+[ $rc = 3 ] && [ "$(grep -c 'quit ran' exits.txt)" = 1 ] && [ ! -e exits.png ] \
+  || { echo "FAIL: exit() in init: rc $rc, exit function ran $(grep -c 'quit ran' exits.txt) time(s)"; fail=1; }
+
 # The window under Xvfb: libg3x's mouse and keys, a key action, a snapshot, ESC runs exit().
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   cc -std=c99 "$progs/interactive.c" $flags -o interactive || { echo "FAIL: interactive.c"; exit 1; }
