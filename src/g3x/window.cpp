@@ -341,11 +341,23 @@ void drawControls(int windowWidth, int windowHeight) {
     switch (c.kind) {
       case Control::Kind::ScrollH:
       case Control::Kind::ScrollV:
-        if (c.d) {
-          ImGui::SliderScalar(c.name.c_str(), ImGuiDataType_Double, c.d, &c.min, &c.max, "%.3f");
-        } else {
-          int lo = static_cast<int>(c.min), hi = static_cast<int>(c.max);
-          ImGui::SliderInt(c.name.c_str(), c.i, lo, hi);
+        {
+          // libg3x's scrollbar: a cursor t in [0, 1], value = min + t^mf (max − min); the
+          // slider moves the cursor and shows the value.
+          const double v = c.d ? *c.d : static_cast<double>(*c.i);
+          double t = (v - c.min) / (c.max - c.min);
+          t = t < 0 ? 0 : t > 1 ? 1 : t;
+          float cursor = static_cast<float>(std::pow(t, 1.0 / c.mf));
+          char shown[64];
+          if (c.d) std::snprintf(shown, sizeof shown, "%.3f", v);
+          else std::snprintf(shown, sizeof shown, "%d", *c.i);
+          for (char* p = shown; *p; ++p)
+            if (*p == '%') *p = ' ';  // the text is an ImGui format: no conversions in it
+          if (ImGui::SliderFloat(c.name.c_str(), &cursor, 0.0f, 1.0f, shown)) {
+            const double value = c.min + std::pow(static_cast<double>(cursor), c.mf) * (c.max - c.min);
+            if (c.d) *c.d = value;
+            else *c.i = static_cast<int>(std::lround(value));
+          }
         }
         break;
       case Control::Kind::Switch:

@@ -163,6 +163,7 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
     # (clicked near its right end) and the "flag" switch.
     xdotool mousemove --window $wid 560 36 click 1; sleep 0.3
     xdotool mousemove --window $wid 417 59 click 1; sleep 0.3
+    xdotool mousemove --window $wid 486 82 click 1; sleep 0.3   # the middle of "curve" (mf = 2)
     xdotool mousemove --window $wid 200 150; sleep 0.2
     xdotool key Escape
     for i in $(seq 50); do kill -0 $prog 2>/dev/null || break; sleep 0.1; done
@@ -186,6 +187,8 @@ if vals.get("bkg") != "1.000": bad.append("ctrl+w bkg " + str(vals.get("bkg")))
 if vals.get("presses") != "3": bad.append("key action presses " + str(vals.get("presses")))
 if not float(vals.get("level", 0)) > 0.9: bad.append("scrollbar level " + str(vals.get("level")))
 if vals.get("flag") != "1": bad.append("switch flag " + str(vals.get("flag")))
+# A click half-way along a scrollbar of exponent mf = 2 gives (1/2)^2, not 1/2.
+if not 0.15 < float(vals.get("curve", 1)) < 0.35: bad.append("scrollbar mf = 2: " + str(vals.get("curve")))
 if vals.get("switched") != "0": bad.append("g3x_GetSwitch " + str(vals.get("switched")))
 # The pointer at (200, 150) from the top-left of the 400x300 area is (200, 150) from the
 # bottom left; one left click in the drawing area (the others hit the controls' strip).

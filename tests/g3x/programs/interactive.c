@@ -1,7 +1,7 @@
 /* For the scripted window test: prints, at exit, what the mouse, keys and controls changed. */
 #include <g3x.h>
 
-static double level = 0.5;
+static double level = 0.5, curve = 1.0;
 static int presses = 0;
 static bool flag = false;
 
@@ -21,6 +21,7 @@ static void init(void) {
 static void ctrl(void) {
   g3x_CreateScrollv_d("level", &level, 0., 1., 1., "a level");
   g3x_CreateSwitch("flag", &flag, "a flag");
+  g3x_CreateScrollv_d("curve", &curve, 0., 1., 2., "value = cursor^2");
   g3x_SetKeyAction('n', press, "count presses");
   g3x_SetMouseMoveAction(moved);
 }
@@ -41,7 +42,7 @@ static void quit(void) {
   printf("theta %.6f phi %.6f dist %.6f\n", c->theta, c->phi, c->dist);
   printf("light %.6f %.6f %.6f\n", l->pos.x, l->pos.y, l->pos.z);
   printf("bkg %.3f presses %d\n", g3x_GetBkgCol(), presses);
-  printf("level %.3f flag %d\n", level, flag ? 1 : 0);
+  printf("level %.3f flag %d curve %.3f\n", level, flag ? 1 : 0, curve);
   printf("moves %d movex %.0f movey %.0f\n", moves, lastMove.x, lastMove.y);
   printf("clics %d clicx %.0f clicy %.0f switched %d\n", clics, lastClic.x, lastClic.y, switched);
   fflush(stdout);
