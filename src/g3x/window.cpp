@@ -5,6 +5,7 @@
 #include <epoxy/gl.h>
 // GLFW after epoxy.
 #include <GLFW/glfw3.h>
+#include <GL/glu.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl2.h>
 #include <imgui.h>
@@ -114,17 +115,22 @@ void drawAxes() {
 // One frame of libg3x's g3x_DrawDisplay into the current framebuffer's drawing area.
 void drawFrame() {
   State& s = state();
-  const Camera cam = s.camera();
   glViewport(0, 0, s.width, s.height);
   glClearColor(static_cast<float>(s.bkg), static_cast<float>(s.bkg), static_cast<float>(s.bkg), 1.0f);
   glEnable(GL_SCISSOR_TEST);  // clear the drawing area only, not the controls' strip
   glScissor(0, 0, s.width, s.height);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
+  // libg3x's own calls, so the matrices are GLU's to the last bit: gluPerspective(fovy =
+  // "near", w/h, zNear = "open", zFar = "far"), then gluLookAt(pos, tar, upv).
   glMatrixMode(GL_PROJECTION);
-  glLoadMatrixf(glm::value_ptr(cam.clipFromView(static_cast<float>(s.width) / s.height)));  // gluPerspective
+  glLoadIdentity();
+  gluPerspective(s.cam.near, static_cast<double>(s.width) / s.height, s.cam.open, s.cam.far);
   glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixf(glm::value_ptr(cam.viewFromWorld()));  // gluLookAt(pos, tar, upv)
+  glLoadIdentity();
+  const G3Xpoint& eye = *s.cam.pos;
+  const G3Xpoint& at = *s.cam.tar;
+  gluLookAt(eye.x, eye.y, eye.z, at.x, at.y, at.z, s.cam.upv.x, s.cam.upv.y, s.cam.upv.z);
   glEnable(GL_LIGHTING);
   glPolygonMode(GL_FRONT_AND_BACK, s.fill ? GL_FILL : GL_LINE);
   const GLfloat pos[4] = {static_cast<float>(s.light.pos.x), static_cast<float>(s.light.pos.y),
