@@ -12,7 +12,8 @@ PACKAGES = cmake make g++ pkg-config python3 \
   libstb-dev zlib1g-dev libgtest-dev libbenchmark-dev fonts-dejavu-core \
   libepoxy-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri \
   libglfw3-dev libimgui-dev \
-  xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine
+  xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine \
+  libglut-dev
 
 .PHONY: all deps build demo test asan bench clean
 

@@ -11,6 +11,7 @@
 
 #include <GL/gl.h>
 #include <GL/glu.h>
+#include "g3x_glut.h"
 /* The standard headers libg3x's g3x.h includes, which its programs rely on. */
 #include <ctype.h>
 #include <math.h>

@@ -4,6 +4,7 @@
 
 #include "g3x_colors.h"
 #include "g3x_geom.h"
+#include "g3x_glut.h" /* GLUT_KEY_*: the special keys */
 #include "g3x_types.h"
 
 #ifdef __cplusplus
@@ -77,30 +78,6 @@ G3Xpoint g3x_GetMousePosition(void);
    since the last call. */
 G3Xpoint* g3x_GetClic(void);
 
-/* GLUT's codes of the special keys, for g3x_SetSpecialKeyAction. */
-#ifndef GLUT_KEY_F1
-#define GLUT_KEY_F1 1
-#define GLUT_KEY_F2 2
-#define GLUT_KEY_F3 3
-#define GLUT_KEY_F4 4
-#define GLUT_KEY_F5 5
-#define GLUT_KEY_F6 6
-#define GLUT_KEY_F7 7
-#define GLUT_KEY_F8 8
-#define GLUT_KEY_F9 9
-#define GLUT_KEY_F10 10
-#define GLUT_KEY_F11 11
-#define GLUT_KEY_F12 12
-#define GLUT_KEY_LEFT 100
-#define GLUT_KEY_UP 101
-#define GLUT_KEY_RIGHT 102
-#define GLUT_KEY_DOWN 103
-#define GLUT_KEY_PAGE_UP 104
-#define GLUT_KEY_PAGE_DOWN 105
-#define GLUT_KEY_HOME 106
-#define GLUT_KEY_END 107
-#define GLUT_KEY_INSERT 108
-#endif
 /* 6e: a special key (GLUT_KEY_*) calling `action`; false for F11/F12 (full screen, help),
    the arrows and page keys while control parameters exist, or a key already taken. */
 bool g3x_SetSpecialKeyAction(int key, void (*action)(void), const char* info);

@@ -1,9 +1,10 @@
-/* g3x_draw.h -- libg3x's drawing helpers and the GLUT shapes, drawn without a GLUT window. */
+/* g3x_draw.h -- libg3x's drawing helpers; the GLUT shapes are in g3x_glut.h. */
 #ifndef G3X_DRAW_H
 #define G3X_DRAW_H
 
 #include "g3x_colors.h"
 #include "g3x_geom.h"
+#include "g3x_glut.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -16,22 +17,6 @@ void g3x_Arrow(double r, double h, G3Xcolor col);
 void g3x_ArrowVect(G3Xpoint O, G3Xvector V, double r, double h, G3Xcolor col);
 /* The axes at the camera's target (6e). */
 void g3x_Repere(void);
-
-/* The GLUT shapes (freeglut's signatures), centred on the current origin, with normals. */
-void glutSolidSphere(double radius, int slices, int stacks);
-void glutWireSphere(double radius, int slices, int stacks);
-void glutSolidCube(double size);
-void glutWireCube(double size);
-void glutSolidCone(double base, double height, int slices, int stacks);
-void glutWireCone(double base, double height, int slices, int stacks);
-void glutSolidTorus(double innerRadius, double outerRadius, int sides, int rings);
-void glutWireTorus(double innerRadius, double outerRadius, int sides, int rings);
-void glutSolidCylinder(double radius, double height, int slices, int stacks);
-void glutWireCylinder(double radius, double height, int slices, int stacks);
-/* A teapot after the Utah teapot, placed as GLUT's (Y up, `size` its scale). Its lid, rim
-   and body follow the classic profile; handle and spout are approximations. */
-void glutSolidTeapot(double size);
-void glutWireTeapot(double size);
 
 #ifdef __cplusplus
 }

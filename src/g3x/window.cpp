@@ -100,18 +100,6 @@ void initialState() {
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 0.0f);
 }
 
-void drawAxes() {
-  glDisable(GL_LIGHTING);
-  courseLighting(false);
-  glBegin(GL_LINES);
-  glColor3f(1.f, .2f, .2f); glVertex3d(0, 0, 0); glVertex3d(1, 0, 0);
-  glColor3f(.2f, 1.f, .2f); glVertex3d(0, 0, 0); glVertex3d(0, 1, 0);
-  glColor3f(.3f, .3f, 1.f); glVertex3d(0, 0, 0); glVertex3d(0, 0, 1);
-  glEnd();
-  glEnable(GL_LIGHTING);
-  courseLighting(true);
-}
-
 // One frame of libg3x's g3x_DrawDisplay into the current framebuffer's drawing area.
 void drawFrame() {
   State& s = state();
@@ -125,7 +113,8 @@ void drawFrame() {
   // "near", w/h, zNear = "open", zFar = "far"), then gluLookAt(pos, tar, upv).
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  gluPerspective(s.cam.near, static_cast<double>(s.width) / s.height, s.cam.open, s.cam.far);
+  gluPerspective(s.cam.near, static_cast<GLfloat>(s.width) / static_cast<GLfloat>(s.height), s.cam.open,
+                 s.cam.far);  // libg3x's reshape: (GLfloat)w/(GLfloat)h
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   const G3Xpoint& eye = *s.cam.pos;
@@ -140,7 +129,7 @@ void drawFrame() {
   glLightfv(GL_LIGHT0, GL_DIFFUSE, &s.light.diff.r);
   glLightfv(GL_LIGHT0, GL_SPECULAR, &s.light.spec.r);
   if (s.courseModel) courseBegin();
-  if (s.axes) drawAxes();
+  if (s.axes) g3x_Repere();  // Ctrl+r: 6e's axes at the target
   glPushMatrix();
   if (s.evts) s.evts();
   if (s.draw) s.draw();
@@ -536,6 +525,10 @@ void g3x_InitWindow(char* windname, int w, int h) {
   s.height = h;
   illum::g3x::defaults(s);
   s.initialised = true;
+  int argc = 1;
+  char arg0[] = "g3x";
+  char* argv[] = {arg0, nullptr};
+  glutInit(&argc, argv);  // as libg3x: GLUT_ELAPSED_TIME counts from here
 }
 
 void g3x_SetInitFunction(void (*f)(void)) { illum::g3x::setCallback(state().init, f, "g3x_SetInitFunction"); }
