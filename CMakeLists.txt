@@ -84,8 +84,11 @@ target_include_directories(illum_g3x PUBLIC
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
 # Our own sources call the real glEnable/glDisable (g3x.h wraps them for programs).
 target_compile_definitions(illum_g3x PRIVATE G3X_NO_GL_WRAPPERS)
-# Export the g3x API only, not the illum libraries linked inside.
-target_link_options(illum_g3x PRIVATE -Wl,--exclude-libs,ALL)
+# Export the g3x API only (cmake/g3x.map), not the illum libraries linked inside nor our own
+# C++ internals.
+target_link_options(illum_g3x PRIVATE -Wl,--exclude-libs,ALL
+                    -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/g3x.map)
+set_target_properties(illum_g3x PROPERTIES LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/g3x.map)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 target_link_libraries(illum_g3x PUBLIC OpenGL::GL OpenGL::GLU m PRIVATE illum::gl PkgConfig::EPOXY PkgConfig::IMGUI glfw)
