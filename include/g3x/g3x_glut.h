@@ -113,8 +113,9 @@ void glutWireTetrahedron(void);
 void glutSolidTetrahedron(void);
 void glutWireIcosahedron(void);
 void glutSolidIcosahedron(void);
-/* A teapot after the Utah teapot, placed as GLUT's (Y up, `size` its scale). Its lid, rim
-   and body follow the classic profile; handle and spout are approximations. */
+/* Newell's teapot as freeglut draws it: its Bezier patches evaluated as freeglut does (8 x 8
+   points a patch, 10 x 10 for the wire one), Y up, the spout towards +x, y from -0.7875 size
+   to 0.7875 size. As freeglut's, its triangles turn clockwise seen from outside. */
 void glutWireTeapot(double size);
 void glutSolidTeapot(double size);
 
@@ -136,6 +137,12 @@ void glutWireSierpinskiSponge(int num_levels, double offset[3], double scale);
 void glutSolidSierpinskiSponge(int num_levels, double offset[3], double scale);
 void glutWireCylinder(double radius, double height, GLint slices, GLint stacks);
 void glutSolidCylinder(double radius, double height, GLint slices, GLint stacks);
+/* The rest of Newell's teaset, freeglut's: the teacup on its saucer and the teaspoon, at the
+   scale of a teapot of the same size. */
+void glutWireTeacup(double size);
+void glutSolidTeacup(double size);
+void glutWireTeaspoon(double size);
+void glutSolidTeaspoon(double size);
 
 #endif /* __FREEGLUT_EXT_H__ */
 

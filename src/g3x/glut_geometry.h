@@ -20,9 +20,10 @@ struct Batch {
   std::vector<std::uint16_t> indices;
 };
 
-/// A shape: per-vertex positions and normals (x, y, z each), and its draw calls in order.
+/// A shape: per-vertex positions and normals (x, y, z each), texture coordinates (s, t; none
+/// for most shapes), and its draw calls in order.
 struct Shape {
-  std::vector<float> vertices, normals;
+  std::vector<float> vertices, normals, texcoords;
   std::vector<Batch> batches;
   int vertexCount() const { return static_cast<int>(vertices.size() / 3); }
 };
@@ -46,5 +47,9 @@ enum class Solid { Cube, Tetrahedron, Octahedron, Dodecahedron, Icosahedron, Rho
 Shape polyhedron(Solid solid, float size, bool wire);
 /// glutSolidSierpinskiSponge: 4^levels tetrahedra (none for levels < 0).
 Shape sierpinskiSponge(int levels, const double offset[3], float scale, bool wire);
+
+/// Draws a shape as freeglut's OpenGL 1.1 path does: client-side vertex, normal (and texture
+/// coordinate) arrays, enabled for its draw calls and disabled after them.
+void draw(const Shape& shape);
 
 }  // namespace illum::g3x::glut

@@ -465,13 +465,7 @@ Shape sierpinskiSponge(int levels, const double offset[3], float scale, bool wir
   return s;
 }
 
-}  // namespace illum::g3x::glut
-
 namespace {
-
-using illum::g3x::glut::Mode;
-using illum::g3x::glut::Shape;
-using illum::g3x::glut::Solid;
 
 GLenum glMode(Mode m) {
   switch (m) {
@@ -489,9 +483,11 @@ GLenum glMode(Mode m) {
   return GL_TRIANGLES;
 }
 
-// freeglut's OpenGL 1.1 path: client-side vertex and normal arrays (enabled, drawn, then
-// disabled). Client arrays need no vertex array object nor buffer bound: any the program has
-// bound are set aside and restored.
+}  // namespace
+
+// freeglut's OpenGL 1.1 path: client-side vertex and normal arrays, and texture coordinates
+// where the shape has them (enabled, drawn, then disabled). Client arrays need no vertex array
+// object nor buffer bound: any the program has bound are set aside and restored.
 void draw(const Shape& s) {
   if (s.vertices.empty()) return;
   GLint vao = 0, arrayBuffer = 0, elementBuffer = 0;
@@ -505,6 +501,10 @@ void draw(const Shape& s) {
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, s.vertices.data());
   glNormalPointer(GL_FLOAT, 0, s.normals.data());
+  if (!s.texcoords.empty()) {
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, s.texcoords.data());
+  }
   for (const auto& b : s.batches)
     for (int i = 0; i < b.parts; ++i) {
       if (b.indices.empty())
@@ -515,10 +515,18 @@ void draw(const Shape& s) {
     }
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
+  if (!s.texcoords.empty()) glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   if (elementBuffer) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLuint>(elementBuffer));
   if (arrayBuffer) glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(arrayBuffer));
   if (vao) glBindVertexArray(static_cast<GLuint>(vao));
 }
+
+}  // namespace illum::g3x::glut
+
+namespace {
+
+using illum::g3x::glut::draw;
+using illum::g3x::glut::Solid;
 
 namespace glut = illum::g3x::glut;
 

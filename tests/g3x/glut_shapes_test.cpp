@@ -6,7 +6,9 @@
 // diagonal splits each quad, the winding, the normals (the icosahedron's and the rhombic
 // dodecahedron's are not unit vectors in freeglut). Tolerance 2e-6: the shapes are computed in
 // float, the expectations in double. Degenerate triangles of the strips (at poles and apexes)
-// are left out. Also the bitmap fonts: raster advances, line steps and the glyphs' place.
+// are left out. Also the bitmap fonts: raster advances, line steps and the glyphs' place. The
+// teaset (teapot, teacup, teaspoon) against facts computed here from its patches
+// (src/g3x/teapot_data.h, evaluated by de Casteljau in double) and by hand.
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <gtest/gtest.h>
@@ -25,6 +27,7 @@
 #include <vector>
 
 // After the system headers: the g3x headers define short macros (PI, MIN, ...).
+#include "../../src/g3x/teapot_data.h"
 #include "g3x/g3x.h"
 
 namespace {
@@ -109,6 +112,12 @@ void drawAndRecord() {
   capture("wirecube", true, [] { glutWireCube(1.0); });
   capture("wiresphere", true, [] { glutWireSphere(2.0, 4, 3); });
   capture("wiretorus", true, [] { glutWireTorus(0.5, 2.0, 4, 3); });
+  capture("teapot", false, [] { glutSolidTeapot(1.0); });
+  capture("wireteapot", true, [] { glutWireTeapot(1.0); });
+  capture("teacup", false, [] { glutSolidTeacup(1.0); });
+  capture("wireteacup", true, [] { glutWireTeacup(1.0); });
+  capture("teaspoon", false, [] { glutSolidTeaspoon(1.0); });
+  capture("wireteaspoon", true, [] { glutWireTeaspoon(1.0); });
   capture("none", false, [] {
     glutSolidSphere(1.0, 0, 4);  // nothing, as freeglut: no slices, too few stacks or rings
     glutSolidSphere(1.0, 4, 1);
@@ -449,6 +458,156 @@ TEST(GlutShapes, WireShapesAreLinesOnTheSameVertices) {
       << str(parallel);
   EXPECT_EQ(r.at("wiretorus").size(), 24u);
   EXPECT_TRUE(r.at("none").empty());
+}
+
+namespace {
+
+// The teapot's patches by de Casteljau, in double: a patch's point at (u, v) (rows along u),
+// put into GLUT's frame for glutSolidTeapot(1): (x, y, z) -> (x, z - 1.575, -y) / 2.
+V3 casteljau(V3 p[4], double t) {
+  for (int n = 3; n > 0; --n)
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) p[i][k] = (1 - t) * p[i][k] + t * p[i + 1][k];
+  return p[0];
+}
+
+V3 teapotPoint(const illum::g3x::teaset::Patch& patch, double u, double v) {
+  V3 rows[4];
+  for (int r = 0; r < 4; ++r) {
+    V3 c[4];
+    for (int j = 0; j < 4; ++j) c[j] = {patch.cp[r][j][0], patch.cp[r][j][1], patch.cp[r][j][2]};
+    rows[r] = casteljau(c, v);
+  }
+  const V3 p = casteljau(rows, u);
+  return {p[0] / 2, (p[2] - 1.575) / 2, -p[1] / 2};
+}
+
+}  // namespace
+
+TEST(GlutTeapot, FreeglutsGridOfTrianglesOnThirtyTwoPatches) {
+  namespace ts = illum::g3x::teaset;
+  // 6 patches of revolution in 4 quadrants and 4 halves mirrored: 32 patches of 8 x 8 points
+  // (7 x 7 cells, 2 triangles each), all drawn, the degenerate ones at the poles too.
+  const std::vector<Prim>& t = recorded().shapes.at("teapot");
+  ASSERT_EQ(t.size(), 32u * 7 * 7 * 2);
+  // Vertex 0: the rim's first control point (1.4, 0, 2.4), its normal from the tangents
+  // 3(P01 - P00) = (0, 0, 1.176) along v and 3(P10 - P00) = (-0.09375, 0.196875, 0) along u:
+  // their cross product is along (-2.1, -1, 0). The first triangle is vertices 0, 8, 9:
+  // (u, v) = (0, 0), (1/7, 0), (1/7, 1/7).
+  const double l = std::sqrt(2.1 * 2.1 + 1);
+  EXPECT_TRUE(same(t[0][0], vtx({0.7, 0.4125, 0}, {-2.1 / l, -1 / l, 0}))) << str(t[0]);
+  EXPECT_TRUE(near(t[0][1].p, teapotPoint(ts::kTeapotRound[0], 1 / 7.0, 0))) << str(t[0]);
+  EXPECT_TRUE(near(t[0][2].p, teapotPoint(ts::kTeapotRound[0], 1 / 7.0, 1 / 7.0))) << str(t[0]);
+  // The copies follow their patch (98 triangles each): the rim's first point turned by 90°,
+  // 180°, 270° about y ((x, y, z) -> (z, y, -x), ...); the handle's first patch (the 25th),
+  // from its first corner (-1.6, 0, 2.025), then its mirror image, rows reversed: from the
+  // corner (-2.7, 0, 1.8) of its last row.
+  EXPECT_TRUE(near(t[98][0].p, {0, 0.4125, -0.7})) << str(t[98]);
+  EXPECT_TRUE(near(t[2 * 98][0].p, {-0.7, 0.4125, 0})) << str(t[2 * 98]);
+  EXPECT_TRUE(near(t[3 * 98][0].p, {0, 0.4125, 0.7})) << str(t[3 * 98]);
+  EXPECT_TRUE(near(t[24 * 98][0].p, {-0.8, 0.225, 0})) << str(t[24 * 98]);
+  EXPECT_TRUE(near(t[25 * 98][0].p, {-1.35, 0.1125, 0})) << str(t[25 * 98]);
+  // The last vertex: the spout tip's corner (3.3, 0, 2.4) (the last patch is the tip's mirror
+  // image, its rows reversed), in the last triangle (u, v) = (6/7, 6/7), (1, 1), (6/7, 1).
+  const Prim& last = t.back();
+  EXPECT_TRUE(near(last[1].p, {1.65, 0.4125, 0})) << str(last);
+  auto mirrored = [](V3 p) { return V3{p[0], p[1], -p[2]}; };
+  EXPECT_TRUE(near(last[0].p, mirrored(teapotPoint(ts::kTeapotHalf[3], 1 / 7.0, 6 / 7.0))))
+      << str(last);
+  EXPECT_TRUE(near(last[2].p, mirrored(teapotPoint(ts::kTeapotHalf[3], 1 / 7.0, 1.0))))
+      << str(last);
+  // Unit normals everywhere (the knob's top and the bottom's centre, points, have (0, ±1, 0)).
+  int up = 0, down = 0;
+  for (const Prim& p : t)
+    for (const Vertex& v : p) {
+      EXPECT_NEAR(norm(v.n), 1.0, 1e-6);
+      up += near(v.p, {0, 0.7875, 0}) && near(v.n, {0, 1, 0});
+      down += near(v.p, {0, -0.7875, 0}) && near(v.n, {0, -1, 0});
+    }
+  EXPECT_GT(up, 0);
+  EXPECT_GT(down, 0);
+  // freeglut's winding: (a, a + 8, a + 9) goes along u then v, and its normal is ∂v × ∂u, so
+  // the triangles turn clockwise seen from where their normals point; but for the slivers (an
+  // edge under 1e-3) along the knob's and the bottom's first rows, of points at or about their
+  // pole: 2 x 7 x 4 of them.
+  int clockwise = 0, slivers = 0;
+  for (const Prim& p : t) {
+    if (norm(sub(p[1].p, p[0].p)) < 1e-3 || norm(sub(p[2].p, p[1].p)) < 1e-3 ||
+        norm(sub(p[0].p, p[2].p)) < 1e-3) {
+      ++slivers;
+      continue;
+    }
+    const V3 m = cross(sub(p[1].p, p[0].p), sub(p[2].p, p[0].p));
+    clockwise += dot(m, p[0].n) + dot(m, p[1].n) + dot(m, p[2].n) < 0;
+  }
+  EXPECT_EQ(slivers, 2 * 7 * 4);
+  EXPECT_EQ(clockwise + slivers, static_cast<int>(t.size()));
+}
+
+TEST(GlutTeapot, BoundingBoxOfTheEvaluatedGrid) {
+  namespace ts = illum::g3x::teaset;
+  // The grid points of every patch and copy (quarter turns about y: (x, y, z) -> (z, y, -x),
+  // (-x, y, -z), (-z, y, x); mirror: z -> -z), by de Casteljau at k/7.
+  V3 lo = {1e9, 1e9, 1e9}, hi = {-1e9, -1e9, -1e9};
+  auto add = [&](const V3& p) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  };
+  for (int i = 0; i < 10; ++i)
+    for (int a = 0; a < 8; ++a)
+      for (int b = 0; b < 8; ++b) {
+        const V3 p = i < 6 ? teapotPoint(ts::kTeapotRound[i], a / 7.0, b / 7.0)
+                           : teapotPoint(ts::kTeapotHalf[i - 6], a / 7.0, b / 7.0);
+        add(p);
+        if (i < 6) {
+          add({p[2], p[1], -p[0]});
+          add({-p[0], p[1], -p[2]});
+          add({-p[2], p[1], p[0]});
+        } else {
+          add({p[0], p[1], -p[2]});
+        }
+      }
+  // By hand: the knob's top (z = 3.15) and the bottom (z = 0) at y = ±(3.15 - 1.575)/2, the
+  // belly's radius 2 at z = ±1 (and x = 1), the handle's back x = -3 at -1.5.
+  // (The data are floats: 1e-6.)
+  EXPECT_NEAR(lo[1], -0.7875, 1e-6);
+  EXPECT_NEAR(hi[1], 0.7875, 1e-6);
+  EXPECT_NEAR(lo[2], -1.0, 1e-6);
+  EXPECT_NEAR(hi[2], 1.0, 1e-6);
+  EXPECT_NEAR(lo[0], -1.5, 1e-6);
+  EXPECT_GT(hi[0], 1.65);  // the spout's lip, beyond its tip's corner
+  EXPECT_LT(hi[0], 1.7625);
+  V3 glo = {1e9, 1e9, 1e9}, ghi = {-1e9, -1e9, -1e9};
+  for (const Prim& p : recorded().shapes.at("teapot"))
+    for (const Vertex& v : p)
+      for (int k = 0; k < 3; ++k)
+        glo[k] = std::min(glo[k], v.p[k]), ghi[k] = std::max(ghi[k], v.p[k]);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(glo[k], lo[k], kTol) << k;
+    EXPECT_NEAR(ghi[k], hi[k], kTol) << k;
+  }
+}
+
+TEST(GlutTeapot, WireIsLineStripsAndTheTeacupAndTeaspoonToo) {
+  // glutWireTeapot: 10 x 10 points a patch, a line strip down each of its 10 columns, then one
+  // along each of its 10 rows: 32 x 20 strips of 9 segments; the first runs from vertex 0 down
+  // the rim's first column (v = 0) to u = 1/9.
+  const std::vector<Prim>& w = recorded().shapes.at("wireteapot");
+  ASSERT_EQ(w.size(), 32u * 20 * 9);
+  EXPECT_TRUE(near(w[0][0].p, {0.7, 0.4125, 0})) << str(w[0]);
+  EXPECT_TRUE(near(w[0][1].p, teapotPoint(illum::g3x::teaset::kTeapotRound[0], 1 / 9.0, 0)))
+      << str(w[0]);
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    if ((i + 1) % 9 == 0) continue;  // the next strip
+    EXPECT_TRUE(same(w[i][1], w[i + 1][0])) << "strip break at " << i;
+  }
+  // The teacup: 6 patches in 4 quadrants and its handle twice (26 patches); the teaspoon: 16
+  // patches as they are.
+  EXPECT_EQ(recorded().shapes.at("teacup").size(), 26u * 7 * 7 * 2);
+  EXPECT_EQ(recorded().shapes.at("wireteacup").size(), 26u * 20 * 9);
+  EXPECT_EQ(recorded().shapes.at("teaspoon").size(), 16u * 7 * 7 * 2);
+  EXPECT_EQ(recorded().shapes.at("wireteaspoon").size(), 16u * 20 * 9);
+  for (const Prim& p : recorded().shapes.at("teacup"))
+    for (const Vertex& v : p) EXPECT_NEAR(norm(v.n), 1.0, 1e-6);
 }
 
 TEST(GlutFonts, RasterAdvancesAndLineSteps) {

@@ -16,7 +16,8 @@
 
 static void ff_scene(void) {
   const G3Xcolor red = {1.f, 0.f, 0.f, 1.f}, gold = {1.f, .75f, .2f, 1.f}, blue = {.2f, .4f, 1.f, 1.f},
-                 green = {.2f, .9f, .3f, 1.f}, grey = {.8f, .8f, .8f, 1.f};
+                 green = {.2f, .9f, .3f, 1.f}, grey = {.8f, .8f, .8f, 1.f},
+                 copper = {.85f, .45f, .25f, 1.f};
   g3x_Material(red, 0.2f, 0.6f, 0.9f, 0.4f, 1.f);
   glPushMatrix();
   glTranslated(-1.4, -0.6, 0.);
@@ -42,6 +43,14 @@ static void ff_scene(void) {
   glTranslated(-0.3, -2.4, -0.8);
   glScaled(1., 1., 1.5);
   glutSolidCone(0.7, 1.4, 32, 8);
+  glPopMatrix();
+
+  /* GLUT's teapot (Y up) stood on its bottom in libg3x's Z-up world. */
+  g3x_Material(copper, 0.2f, 0.7f, 0.7f, 0.5f, 1.f);
+  glPushMatrix();
+  glTranslated(1.8, 1.6, 0.6);
+  glRotated(90., 1., 0., 0.);
+  glutSolidTeapot(0.7);
   glPopMatrix();
 
   /* A lit polygon with its own normals, as the course's parametric shapes are drawn. */
