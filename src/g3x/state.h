@@ -97,6 +97,10 @@ State& state();
 /// libg3x's kind of message on stderr: "[g3x] <what>".
 void warn(const std::string& what);
 
+/// Text for the library's own overlays (the ? panel), leaving the program's font settings alone:
+/// baseline at window pixel (x, y) from the bottom left, left aligned.
+void drawOverlayText(int x, int y, const G3Xcolor& col, int sizePx, bool bold, const std::string& text);
+
 /// The course-model program (G3X_MODEL=course): compiled on first use in the current context.
 void courseBegin();               ///< binds it for the frame
 void courseEnd();                 ///< unbinds it

@@ -111,6 +111,14 @@ int repeatsOf(char style) { return style == 'B' ? 3 : style == 'b' ? 2 : 1; }
 
 }  // namespace
 
+namespace illum::g3x {
+
+void drawOverlayText(int x, int y, const G3Xcolor& col, int sizePx, bool bold, const std::string& text) {
+  drawString(text, x, y, col, 'l', sizePx, bold ? 2 : 1, nullptr);
+}
+
+}  // namespace illum::g3x
+
 extern "C" {
 
 void g3x_SelectFont(int size) { gFontSize = size > 4 ? size : 12; }

@@ -159,6 +159,9 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
     xdotool key X; xdotool key X; xdotool key z; sleep 0.1   # light +0.25 x, −0.125 z
     xdotool key n; xdotool key n; xdotool key n; sleep 0.1   # the key action, 3 times
     xdotool key ctrl+w; xdotool key ctrl+p; sleep 0.5
+    xdotool key question; sleep 0.5                    # the ? panel over the drawing area
+    import -window $wid help.png 2>/dev/null || echo "no screenshot (imagemagick's import)"
+    xdotool key question; sleep 0.2
     # The controls' strip at the right of the 400x300 drawing area: the "level" scrollbar
     # (clicked near its right end) and the "flag" switch.
     xdotool mousemove --window $wid 560 36 click 1; sleep 0.3
@@ -176,7 +179,7 @@ vals = {}
 for line in open(sys.argv[1]):
     w = line.split()
     for i in range(0, len(w) - 1, 2): vals[w[i]] = w[i + 1]
-    if w and w[0] == "light": vals["light"] = [float(x) for x in w[1:4]]
+    if w and w[0] == "light" and not w[1].startswith("("): vals["light"] = [float(x) for x in w[1:4]]
 bad = []
 near = lambda a, b: abs(float(a) - b) < 1e-3
 if not near(vals.get("theta", 0), 0.25 * math.pi - 0.2): bad.append("theta " + str(vals.get("theta")))
@@ -199,6 +202,26 @@ if int(vals.get("moves", 0)) < 1 or (vals.get("movex"), vals.get("movey")) != ("
 if bad: print("FAIL: window input: " + "; ".join(bad)); sys.exit(1)
 print("ok: drag, wheel, X/z, a key action, ctrl+w, a scrollbar, a switch, clicks, the mouse-move action and ESC behave as libg3x's")
 PY
+    # The ? panel: libg3x's translucent dark panel (alpha .5) over the now white background,
+    # with white text at its top left.
+    if [ -s help.png ]; then
+      PYTHONPATH="$src/tests/cli" python3 - <<'PY' || fail=1
+import subprocess, sys
+subprocess.run(["convert", "help.png", "-depth", "8", "help.ppm"], check=True)
+data = open("help.ppm", "rb").read().split(b"\n", 3)
+w, h = map(int, data[1].split()); pix = data[3]
+px = lambda x, y: tuple(pix[3 * (y * w + x):3 * (y * w + x) + 3])  # from the top left
+bad = []
+if not all(110 <= c <= 150 for c in px(30, 285)): bad.append("panel over the background: %s" % (px(30, 285),))
+if px(5, 5) != (255, 255, 255): bad.append("outside the panel: %s" % (px(5, 5),))
+text = sum(1 for y in range(12, 60) for x in range(20, 200) if min(px(x, y)) > 230)
+if text < 40: bad.append("%d white text pixels in the panel" % text)
+if bad: print("FAIL: the ? panel: " + "; ".join(bad)); sys.exit(1)
+print("ok: the ? panel")
+PY
+    else
+      echo "FAIL: no screenshot of the ? panel"; fail=1
+    fi
     ls interactive-*.00.png >/dev/null 2>&1 || { echo "FAIL: ctrl+p snapshot <name>-YYMMDD-HHMM.NN.png"; ls; fail=1; }
   fi
 fi
