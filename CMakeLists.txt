@@ -94,12 +94,22 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 target_link_libraries(illum_g3x PUBLIC OpenGL::GL OpenGL::GLU m PRIVATE illum::gl PkgConfig::EPOXY PkgConfig::IMGUI glfw)
 configure_file(${CMAKE_SOURCE_DIR}/cmake/g3x.pc.in ${CMAKE_BINARY_DIR}/g3x.pc @ONLY)
 
+# --- installation (make install; cmake --install build --prefix DIR): the illum command,
+# libg3x.so, its headers and a relocatable g3x.pc, so that `pkg-config g3x` works without
+# PKG_CONFIG_PATH once the prefix is a standard one (/usr/local by default) ---
+include(GNUInstallDirs)
+configure_file(${CMAKE_SOURCE_DIR}/cmake/g3x-installed.pc.in ${CMAKE_BINARY_DIR}/installed/g3x.pc @ONLY)
+install(TARGETS illum_g3x LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/g3x DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_BINARY_DIR}/installed/g3x.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
 # --- the command line, with the viewer (GLFW + Dear ImGui; ImGui stays out of the library) ---
 target_link_libraries(illum_gl PRIVATE glfw)
 file(GLOB ILLUM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/viewer/*.cpp)
 add_executable(illum apps/illum/main.cpp apps/illum/commands.cpp ${ILLUM_VIEWER_SOURCES})
 target_include_directories(illum PRIVATE ${CMAKE_SOURCE_DIR}/apps)
 target_link_libraries(illum PRIVATE illum::core illum::gl CLI11::CLI11 PkgConfig::IMGUI PkgConfig::EPOXY glfw)
+install(TARGETS illum RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 option(ILLUM_BUILD_EXAMPLES "Build the examples" ON)
 if(ILLUM_BUILD_EXAMPLES)

@@ -1,7 +1,8 @@
 # illum: set-up, build, demo and tests in two commands on a fresh Debian 12 machine.
 #   make demo   installs what is missing, builds, renders the shine figure
 #   make test   installs what is missing, builds, runs every test (ctest)
-# Other targets: build, deps, asan (AddressSanitizer + UBSan build of the tests), clean.
+# Other targets: build, deps, asan (AddressSanitizer + UBSan build of the tests), bench,
+# install (PREFIX=/usr/local), clean.
 
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
@@ -15,7 +16,7 @@ PACKAGES = cmake make g++ pkg-config python3 \
   xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine \
   libglut-dev imagemagick
 
-.PHONY: all deps build demo test asan bench clean
+.PHONY: all deps build demo test asan bench install clean
 
 all: build
 
@@ -53,6 +54,13 @@ asan: deps
 
 bench: build
 	@bash bench/compare_povray.sh $(BUILD)
+
+# illum, libg3x.so, its headers and g3x.pc under PREFIX (default /usr/local): then
+# `cc prog.c $$(pkg-config --cflags --libs g3x)` works without PKG_CONFIG_PATH.
+PREFIX ?= /usr/local
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX) >/dev/null
+	@echo "installed in $(PREFIX): bin/illum, lib/libg3x.so, include/g3x/, lib/pkgconfig/g3x.pc"
 
 clean:
 	rm -rf $(BUILD) build-asan out

@@ -71,6 +71,19 @@ if bad: print("FAIL: " + "; ".join(bad)); sys.exit(1)
 print("ok: fixed function %.4f, course model %.4f of pixels within 3/255 of illum's renders" % (f, c))
 PY
 
+# Installed (cmake --install, what make install runs) into a prefix: the relocatable g3x.pc
+# there builds the same program, which draws the same picture.
+if cmake --install "$build" --prefix "$tmp/prefix" >install.log 2>&1; then
+  iflags=$(PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --cflags --libs g3x)
+  if ldd "$build/libg3x.so" 2>/dev/null | grep -q libasan; then iflags="$iflags -fsanitize=address,undefined"; fi
+  cc -std=c99 -Wall -Wextra -Werror "$progs/sphere.c" $iflags -o sphere_installed || { echo "FAIL: build against the installed g3x.pc"; fail=1; }
+  ldd sphere_installed | grep -q "$tmp/prefix/lib/pkgconfig/../../lib/libg3x.so" || { echo "FAIL: not linked with the installed libg3x.so"; ldd sphere_installed; fail=1; }
+  G3X_SNAPSHOT=installed.png ./sphere_installed && cmp -s installed.png ff.png || { echo "FAIL: the installed build draws differently"; fail=1; }
+  [ -e "$tmp/prefix/bin/illum" ] && [ -e "$tmp/prefix/include/g3x/GL/glut.h" ] || { echo "FAIL: install layout"; fail=1; }
+else
+  echo "FAIL: cmake --install"; cat install.log; fail=1
+fi
+
 # Misuse: messages, no crash, the program still runs.
 G3X_SNAPSHOT=m.png ./misuse 2>err.txt; rc=$?
 [ $rc = 0 ] && [ -s m.png ] || { echo "FAIL: misuse program exit $rc"; fail=1; }
