@@ -23,7 +23,9 @@ void g3x_SetExitFunction(void (*f)(void));
 /* Runs the program: a window, or headless when G3X_SNAPSHOT=out.png is set (G3X_FRAMES=N frames,
    default 1, then the drawing area is saved and the program ends). Returns the exit code. */
 int g3x_MainStart(void);
-/* Calls the exit function and ends the program (exit code 0). */
+/* Calls the exit function and ends the program (exit code 0). In a window, and during the
+   headless anim/draw steps, it returns and the program ends after the current step (headless:
+   the last frame drawn is still saved); before them (in init or ctrl) it exits at once. */
 void g3x_Quit(void);
 /* One redraw every F animation steps (default 1); also starts the animation, as in libg3x. */
 void g3x_SetRefreshFreq(int F);

@@ -149,6 +149,28 @@ G3X_SNAPSHOT=exits.png ./exits >exits.txt; rc=$?
 [ $rc = 3 ] && [ "$(grep -c 'quit ran' exits.txt)" = 1 ] && [ ! -e exits.png ] \
   || { echo "FAIL: exit() in init: rc $rc, exit function ran $(grep -c 'quit ran' exits.txt) time(s)"; fail=1; }
 
+# g3x_Quit() from anim, headless: the run ends after that step, the last frame drawn saved,
+# the exit function run once, exit code 0.
+cat > quits.c <<'C'
+#include <g3x.h>
+static int steps = 0;
+static void quit(void) { printf("quit after %d steps\n", steps); }
+static void anim(void) { if (++steps == 3) g3x_Quit(); }
+static void draw(void) { g3x_Material(G3Xr, .2, .6, .4, .5, 1.); glutSolidSphere(1., 24, 12); }
+int main(int argc, char** argv) {
+  (void)argc;
+  g3x_InitWindow(*argv, 64, 48);
+  g3x_SetAnimFunction(anim);
+  g3x_SetDrawFunction(draw);
+  g3x_SetExitFunction(quit);
+  return g3x_MainStart();
+}
+C
+cc -std=c99 -Wall -Wextra -Werror quits.c $flags -o quits || { echo "FAIL: quits.c"; fail=1; }
+G3X_SNAPSHOT=quits.png G3X_FRAMES=10 ./quits >quits.txt; rc=$?
+[ $rc = 0 ] && [ -s quits.png ] && [ "$(cat quits.txt)" = "quit after 3 steps" ] \
+  || { echo "FAIL: g3x_Quit in anim, headless: rc $rc, $(cat quits.txt), $(ls quits.png 2>&1)"; fail=1; }
+
 # The window under Xvfb: libg3x's mouse and keys, a key action, a snapshot, ESC runs exit().
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   cc -std=c99 "$progs/interactive.c" $flags -o interactive || { echo "FAIL: interactive.c"; exit 1; }
