@@ -27,6 +27,7 @@
 #include "g3x_types.h"
 #include "g3x_geom.h"
 #include "g3x_transfo.h"
+#include "g3x_quaternions.h"
 #include "g3x_colors.h"
 #include "g3x_tools.h"
 #include "g3x_material.h"

@@ -5,6 +5,7 @@
  *   gcc -std=c11 -Wall -Wextra -pedantic -fsyntax-only -Iinclude tests/g3x/c_api_check.c */
 #include <g3x/g3x_colors.h>
 #include <g3x/g3x_geom.h>
+#include <g3x/g3x_quaternions.h>
 #include <g3x/g3x_tools.h>
 #include <g3x/g3x_transfo.h>
 #include <g3x/g3x_types.h> /* twice: the include guards hold */
@@ -94,6 +95,25 @@ static bool transfo_check(void) {
 
 static float half(float x) { return 0.5f * x; }
 
+/* --- g3x_quaternions.h --------------------------------------------------------------------- */
+static double quaternions_check(void) {
+  G3Xquat q = g3x_QuatSet(1., (G3Xvector){0., 0., 1.}), p = g3x_QuatSet4(0., 1., 0., 0.);
+  G3Xhmat M = g3x_Identity();
+  G3Xcoord c = {1., 2., 3.};
+  q = g3x_QuatNormalize(g3x_QuatAdd(q, g3x_QuatProd(p, g3x_QuatConj(q))));
+  q = g3x_QuatInv(g3x_QuatScalMap(q, 2.));
+  g3x_QuatIdentity(q);
+  g3x_QuatToHmat(q, M);
+  M = g3x_QuatToHmat2(q);
+  g3x_QuatPrint(q);
+  g3x_QuatRot(q, c, c);
+  g3x_AxeRadRot(c, 1., c, c);
+  c = g3x_QuatRot2(q, c);
+  c = g3x_AxeRadRot2(c, 1., c);
+  q = g3x_QuatAlign(c, (G3Xvector){0., 0., 1.});
+  return g3x_QuatNorm(q) + g3x_QuatSqrNorm(p) + M.m[0] + c.x;
+}
+
 /* --- g3x_tools.h --------------------------------------------------------------------------- */
 static double tools_check(void) {
   G3Xclock c;
@@ -150,6 +170,6 @@ static double colors_check(void) {
 }
 
 int main(void) {
-  printf("%f %f %d %f %f\n", types_check(0.5), geom_check(), (int)transfo_check(), colors_check(), tools_check());
+  printf("%f %f %d %f %f\n", types_check(0.5), geom_check(), (int)transfo_check(), colors_check(), tools_check() + quaternions_check());
   return EXIT_SUCCESS;
 }

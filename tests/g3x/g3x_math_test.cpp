@@ -11,6 +11,7 @@
 // After the system headers: the g3x headers define short macros (PI, MIN, a00, c00, ...).
 #include "g3x/g3x_colors.h"
 #include "g3x/g3x_geom.h"
+#include "g3x/g3x_quaternions.h"
 #include "g3x/g3x_tools.h"
 #include "g3x/g3x_transfo.h"
 
@@ -626,4 +627,40 @@ TEST(G3xColors, ColourMaps) {
 
   g3x_SetIndexColor(map, 2, G3Xo_b);
   expectColor(map[2], 1, 0.5f, 0, 0.5f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// g3x_quaternions.h
+// ---------------------------------------------------------------------------------------------
+
+TEST(G3xQuaternions, AlgebraAndRotations) {
+  const G3Xquat i = g3x_QuatSet4(0, 1, 0, 0), j = g3x_QuatSet4(0, 0, 1, 0);
+  const G3Xquat k = g3x_QuatProd(i, j);  // Hamilton: i j = k, j i = -k, i i = -1
+  EXPECT_DOUBLE_EQ(k.r, 0);
+  expectCoord(k.v, 0, 0, 1);
+  expectCoord(g3x_QuatProd(j, i).v, 0, 0, -1);
+  EXPECT_DOUBLE_EQ(g3x_QuatProd(i, i).r, -1);
+  const G3Xquat q = g3x_QuatSet(2, g3x_Vector3d(1, -2, 2));  // |q| = sqrt(13)
+  EXPECT_DOUBLE_EQ(g3x_QuatSqrNorm(q), 13);
+  EXPECT_DOUBLE_EQ(g3x_QuatNorm(g3x_QuatNormalize(q)), 1);
+  const G3Xquat one = g3x_QuatProd(q, g3x_QuatInv(q));  // q q^-1 = 1
+  EXPECT_NEAR(one.r, 1, kEps);
+  expectCoord(one.v, 0, 0, 0);
+  EXPECT_DOUBLE_EQ(g3x_QuatAdd(q, g3x_QuatConj(q)).r, 4);
+  expectCoord(g3x_QuatScalMap(q, 0.5).v, 0.5, -1, 1);
+  // A quarter turn about z takes x to y; the matrix does the same to points.
+  expectCoord(g3x_AxeRadRot2(g3x_Vector3d(0, 0, 3), PI / 2, g3x_Point(1, 0, 0)), 0, 1, 0);
+  const G3Xquat r = g3x_QuatAlign(g3x_Vector3d(2, 0, 0), g3x_Vector3d(0, 0, 5));  // x onto z
+  expectCoord(g3x_QuatRot2(r, g3x_Point(1, 0, 0)), 0, 0, 1);
+  expectCoord(g3x_Mat_x_Point(g3x_QuatToHmat2(r), g3x_Point(1, 0, 0)), 0, 0, 1);
+  expectCoord(g3x_QuatRot2(g3x_QuatAlign(g3x_Vector3d(1, 0, 0), g3x_Vector3d(-1, 0, 0)), g3x_Point(1, 0, 0)), -1, 0, 0);
+  // 6d's by-value forms: callable, nothing comes back.
+  G3Xcoord dest = g3x_Point(7, 7, 7);
+  g3x_QuatRot(r, g3x_Point(1, 0, 0), dest);
+  g3x_AxeRadRot(g3x_Vector3d(0, 0, 1), 1.0, g3x_Point(1, 0, 0), dest);
+  G3Xhmat M = g3x_Identity();
+  g3x_QuatToHmat(r, M);
+  g3x_QuatIdentity(r);
+  expectCoord(dest, 7, 7, 7);
+  EXPECT_EQ(M.m[a01], 0.0);
 }
