@@ -10,6 +10,7 @@
 #include <backends/imgui_impl_opengl2.h>
 #include <imgui.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -451,11 +452,18 @@ void drawControls(int windowWidth, int windowHeight) {
 
 int runHeadless(const char* out) {
   State& s = state();
+  // G3X_FRAMES=N: N times anim + draw (default 1); 0: one draw and no anim, libg3x's opening
+  // picture (its animation starts paused).
   const char* f = std::getenv("G3X_FRAMES");
-  const int frames = f && *f ? std::atoi(f) : 1;
-  if (frames <= 0) {
-    warn(std::string("G3X_FRAMES must be a positive integer, got \"") + f + "\"");
-    return 1;
+  long frames = 1;
+  if (f && *f) {
+    char* end = nullptr;
+    errno = 0;
+    frames = std::strtol(f, &end, 10);
+    if (*end || errno || frames < 0 || frames > 1000000) {
+      warn(std::string("G3X_FRAMES must be an integer from 0 to 1000000, got \"") + f + "\"");
+      return 1;
+    }
   }
   try {
     auto context = gl::createHeadlessContext(gl::Profile::Compatibility);
@@ -478,7 +486,8 @@ int runHeadless(const char* out) {
     // N times anim + draw; a g3x_Quit() from anim or draw ends the run after that step, with
     // the last frame drawn saved (libg3x would exit at once; a grader wants the picture).
     gFramesRunning = true;
-    for (int i = 0; i < frames && !s.quit; ++i) {
+    if (frames == 0) drawFrame();
+    for (long i = 0; i < frames && !s.quit; ++i) {
       if (s.anim) s.anim();
       if (s.quit && i > 0) break;  // quit in anim: the screen shows the previous frame
       drawFrame();

@@ -92,6 +92,7 @@ for msg in "g3x_SetAnimFunction: NULL function" "key 'x' is reserved" "key 'k' i
   grep -qF "$msg" err.txt || { echo "FAIL: no message \"$msg\""; cat err.txt; fail=1; }
 done
 G3X_SNAPSHOT=x.png G3X_FRAMES=zero ./sphere_c99 2>err.txt && { echo "FAIL: bad G3X_FRAMES accepted"; fail=1; }
+G3X_SNAPSHOT=x.png G3X_FRAMES=-2 ./sphere_c99 2>/dev/null && { echo "FAIL: G3X_FRAMES=-2 accepted"; fail=1; }
 grep -q G3X_FRAMES err.txt || { echo "FAIL: G3X_FRAMES message"; fail=1; }
 env -u DISPLAY -u WAYLAND_DISPLAY ./sphere_c99 2>err.txt && { echo "FAIL: ran without a display"; fail=1; }
 grep -q "G3X_SNAPSHOT" err.txt || { echo "FAIL: the no-display message should suggest G3X_SNAPSHOT"; cat err.txt; fail=1; }
@@ -170,6 +171,10 @@ cc -std=c99 -Wall -Wextra -Werror quits.c $flags -o quits || { echo "FAIL: quits
 G3X_SNAPSHOT=quits.png G3X_FRAMES=10 ./quits >quits.txt; rc=$?
 [ $rc = 0 ] && [ -s quits.png ] && [ "$(cat quits.txt)" = "quit after 3 steps" ] \
   || { echo "FAIL: g3x_Quit in anim, headless: rc $rc, $(cat quits.txt), $(ls quits.png 2>&1)"; fail=1; }
+# G3X_FRAMES=0: one draw, no anim (libg3x's opening picture, paused).
+G3X_SNAPSHOT=quits0.png G3X_FRAMES=0 ./quits >quits0.txt; rc=$?
+[ $rc = 0 ] && [ -s quits0.png ] && [ "$(cat quits0.txt)" = "quit after 0 steps" ] \
+  || { echo "FAIL: G3X_FRAMES=0: rc $rc, $(cat quits0.txt)"; fail=1; }
 
 # The window under Xvfb: libg3x's mouse and keys, a key action, a snapshot, ESC runs exit().
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
