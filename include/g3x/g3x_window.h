@@ -21,8 +21,8 @@ void g3x_SetDrawFunction(void (*f)(void));
 void g3x_SetAnimFunction(void (*f)(void));
 void g3x_SetExitFunction(void (*f)(void));
 /* Runs the program: a window, or headless when G3X_SNAPSHOT=out.png is set: init, ctrl, then
-   G3X_FRAMES=N times anim + draw (default 1; N = 0: one draw without anim, the opening picture
-   of libg3x, whose animation starts paused), the drawing area saved, the program ended.
+   G3X_FRAMES=N times anim + draw (unset or 0: one draw without anim, the picture libg3x opens
+   with, its animation starting paused), the drawing area saved, the program ended.
    Returns the exit code. */
 int g3x_MainStart(void);
 /* Calls the exit function and ends the program (exit code 0). In a window, and during the

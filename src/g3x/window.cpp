@@ -452,10 +452,10 @@ void drawControls(int windowWidth, int windowHeight) {
 
 int runHeadless(const char* out) {
   State& s = state();
-  // G3X_FRAMES=N: N times anim + draw (default 1); 0: one draw and no anim, libg3x's opening
-  // picture (its animation starts paused).
+  // G3X_FRAMES=N: N times anim + draw; unset or 0: one draw and no anim, the picture libg3x
+  // opens with (its animation starts paused).
   const char* f = std::getenv("G3X_FRAMES");
-  long frames = 1;
+  long frames = 0;
   if (f && *f) {
     char* end = nullptr;
     errno = 0;

@@ -171,10 +171,13 @@ cc -std=c99 -Wall -Wextra -Werror quits.c $flags -o quits || { echo "FAIL: quits
 G3X_SNAPSHOT=quits.png G3X_FRAMES=10 ./quits >quits.txt; rc=$?
 [ $rc = 0 ] && [ -s quits.png ] && [ "$(cat quits.txt)" = "quit after 3 steps" ] \
   || { echo "FAIL: g3x_Quit in anim, headless: rc $rc, $(cat quits.txt), $(ls quits.png 2>&1)"; fail=1; }
-# G3X_FRAMES=0: one draw, no anim (libg3x's opening picture, paused).
-G3X_SNAPSHOT=quits0.png G3X_FRAMES=0 ./quits >quits0.txt; rc=$?
-[ $rc = 0 ] && [ -s quits0.png ] && [ "$(cat quits0.txt)" = "quit after 0 steps" ] \
-  || { echo "FAIL: G3X_FRAMES=0: rc $rc, $(cat quits0.txt)"; fail=1; }
+# G3X_FRAMES unset or 0: one draw, no anim (libg3x's opening picture: it starts paused).
+for frames in unset 0; do
+  if [ $frames = unset ]; then G3X_SNAPSHOT=quits0.png ./quits >quits0.txt; rc=$?
+  else G3X_SNAPSHOT=quits0.png G3X_FRAMES=0 ./quits >quits0.txt; rc=$?; fi
+  [ $rc = 0 ] && [ -s quits0.png ] && [ "$(cat quits0.txt)" = "quit after 0 steps" ] \
+    || { echo "FAIL: G3X_FRAMES $frames: rc $rc, $(cat quits0.txt)"; fail=1; }
+done
 
 # The window under Xvfb: libg3x's mouse and keys, a key action, a snapshot, ESC runs exit().
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
