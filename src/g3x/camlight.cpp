@@ -67,11 +67,23 @@ void g3x_SetCameraCartesian(G3Xpoint pos, G3Xpoint tar) {
   s.cam.phi = s.cam.dist > 0 ? std::asin(pos.z / s.cam.dist) : 0.0;
   s.cam.theta = std::fabs(pos.y) < 1e-20 ? 0.5 * 3.14159265358979323846 : std::atan(pos.x / pos.y);
   s.cam.upv = G3Xvector{0, 0, 1};
+  // 6d then re-places the eye from those coordinates (about the origin): x and y swap for y > 0.
+  if (illum::g3x::compat6d()) g3x_SetCameraSpheric4(s.cam.theta, s.cam.phi, s.cam.dist, tar);
 }
 
-void g3x_SetCameraTheta(double theta) { g3x_SetCameraSpheric3(theta, state().cam.phi, state().cam.dist); }
-void g3x_SetCameraPhi(double phi) { g3x_SetCameraSpheric3(state().cam.theta, phi, state().cam.dist); }
-void g3x_SetCameraDist(double dist) { g3x_SetCameraSpheric3(state().cam.theta, state().cam.phi, dist); }
+// 6d only stores the value (the eye moves at the next drag); otherwise the camera moves now.
+void g3x_SetCameraTheta(double theta) {
+  if (illum::g3x::compat6d()) state().cam.theta = theta;
+  else g3x_SetCameraSpheric3(theta, state().cam.phi, state().cam.dist);
+}
+void g3x_SetCameraPhi(double phi) {
+  if (illum::g3x::compat6d()) state().cam.phi = phi;
+  else g3x_SetCameraSpheric3(state().cam.theta, phi, state().cam.dist);
+}
+void g3x_SetCameraDist(double dist) {
+  if (illum::g3x::compat6d()) state().cam.dist = dist;
+  else g3x_SetCameraSpheric3(state().cam.theta, state().cam.phi, dist);
+}
 void g3x_SetCameraTar(G3Xpoint tar) { *state().cam.tar = tar; }
 
 void g3x_SetCameraTracking(G3Xpoint* pos, G3Xpoint* tar) {
@@ -99,8 +111,13 @@ void g3x_SetLightCartesian(G3Xpoint pos) {
   G3Xlight& l = state().light;
   l.pos = pos;
   l.dist = std::sqrt(pos.x * pos.x + pos.y * pos.y + pos.z * pos.z);
-  l.theta = std::atan2(pos.y, pos.x);
   l.phi = l.dist > 0 ? std::asin(pos.z / l.dist) : 0.0;
+  if (illum::g3x::compat6d()) {  // 6d: θ = atan(x/y), then re-placed from (θ, φ, dist)
+    l.theta = std::fabs(pos.y) < 1e-20 ? 0.5 * 3.14159265358979323846 : std::atan(pos.x / pos.y);
+    g3x_SetLightSpheric(l.theta, l.phi, l.dist);
+  } else {
+    l.theta = std::atan2(pos.y, pos.x);
+  }
 }
 
 void g3x_SetLightPosition(double x, double y, double z) { state().light.pos = G3Xpoint{x, y, z}; }

@@ -47,7 +47,28 @@ void g3x_ArrowVect(G3Xpoint O, G3Xvector V, double r, double h, G3Xcolor col) {
   glTranslatef(static_cast<GLfloat>(O.x), static_cast<GLfloat>(O.y), static_cast<GLfloat>(O.z));
   glRotated(RadToDeg * theta, 0., 0., 1.);
   glRotated(RadToDeg * phi, 0., 1., 0.);
-  g3x_Arrow(r, h, col);
+  if (illum::g3x::compat6d()) {
+    // 6d's own arrow: ambient (.1, .4, 0, 1), the colour as diffuse with alpha 1, a GLU
+    // cylinder of 8 x 2 and a GLUT cone of 10 slices. 6d also calls glMaterialf(GL_SPECULAR, 0),
+    // which the GL spec rejects and Mesa reads as a 4-vector past its one argument (stack
+    // contents): its specular is unpredictable; here the previous specular stays.
+    static GLUquadric* quadric = nullptr;
+    if (!quadric) quadric = gluNewQuadric();
+    GLint modes[2] = {GL_FILL, GL_FILL};
+    glGetIntegerv(GL_POLYGON_MODE, modes);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    const GLfloat ambient[4] = {0.1f, 0.4f, 0.0f, 1.0f}, diffuse[4] = {col.r, col.g, col.b, 1.0f};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    gluQuadricDrawStyle(quadric, GLU_FILL);
+    gluCylinder(quadric, r, r, 0.8 * h, 8, 2);
+    glTranslatef(0.f, 0.f, static_cast<GLfloat>(0.8 * h));
+    glutSolidCone(4.0 * r, 0.2 * h, 10, 1);
+    glPolygonMode(GL_FRONT, static_cast<GLenum>(modes[0]));
+    glPolygonMode(GL_BACK, static_cast<GLenum>(modes[1]));
+  } else {
+    g3x_Arrow(r, h, col);
+  }
   glPopMatrix();
 }
 

@@ -94,6 +94,12 @@ struct State {
 /// The program's state (one per process, as libg3x's).
 State& state();
 
+/// G3X_COMPAT=6d: reproduce libg3x 6d's quirks where illum otherwise does what the calls say
+/// (docs/g3x.md, "What differs"): the Cartesian setters re-placing from θ = atan(x/y), the
+/// θ/φ/dist setters storing only, the light re-placed from its spherical coordinates and its
+/// colours sent once in g3x_MainStart, 6d's g3x_ArrowVect. Read once from the environment.
+bool compat6d();
+
 /// libg3x's kind of message on stderr: "[g3x] <what>".
 void warn(const std::string& what);
 

@@ -39,6 +39,17 @@ State& state() {
 
 void warn(const std::string& what) { std::fprintf(stderr, "[g3x] %s\n", what.c_str()); }
 
+bool compat6d() {
+  static const bool on = [] {
+    const char* c = std::getenv("G3X_COMPAT");
+    if (!c || !*c) return false;
+    if (std::strcmp(c, "6d") == 0) return true;
+    warn(std::string("G3X_COMPAT must be \"6d\" (or unset), got \"") + c + "\"; ignored");
+    return false;
+  }();
+  return on;
+}
+
 namespace {
 
 constexpr int kPanelWidth = 240;
@@ -88,6 +99,9 @@ void setCallback(void (*&slot)(void), void (*f)(void), const char* fn) {
 // libg3x's GL state at start-up (g3x_window.c, MainStart): LIGHT0, depth test, NORMALIZE, the
 // light's colours, a white initial material of shininess 0; no glLightModel (GL's defaults).
 void initialState() {
+  // 6d re-places the light from its spherical coordinates here (a g3x_SetLightPosition made in
+  // main() is lost), before sending its colours.
+  if (compat6d()) g3x_SetLightSpheric(state().light.theta, state().light.phi, state().light.dist);
   const G3Xlight& l = state().light;
   glClearColor(0, 0, 0, 0);
   glEnable(GL_LIGHT0);
@@ -127,9 +141,11 @@ void drawFrame() {
   const GLfloat pos[4] = {static_cast<float>(s.light.pos.x), static_cast<float>(s.light.pos.y),
                           static_cast<float>(s.light.pos.z), 1.0f};
   glLightfv(GL_LIGHT0, GL_POSITION, pos);  // positional, fixed in the world
-  glLightfv(GL_LIGHT0, GL_AMBIENT, &s.light.ambi.r);
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, &s.light.diff.r);
-  glLightfv(GL_LIGHT0, GL_SPECULAR, &s.light.spec.r);
+  if (!compat6d()) {  // 6d sent the colours once, in g3x_MainStart
+    glLightfv(GL_LIGHT0, GL_AMBIENT, &s.light.ambi.r);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, &s.light.diff.r);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, &s.light.spec.r);
+  }
   if (s.courseModel) courseBegin();
   if (s.axes) g3x_Repere();  // Ctrl+r: 6e's axes at the target
   glPushMatrix();

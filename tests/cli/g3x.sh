@@ -179,6 +179,33 @@ for frames in unset 0; do
     || { echo "FAIL: G3X_FRAMES $frames: rc $rc, $(cat quits0.txt)"; fail=1; }
 done
 
+# G3X_COMPAT=6d reproduces libg3x 6d's quirks; by default the calls do what they say.
+cc -std=c99 -Wall -Wextra -Werror "$progs/compat6d.c" $flags -o compat6d || { echo "FAIL: compat6d.c"; fail=1; }
+G3X_SNAPSHOT=c0.png ./compat6d >compat_default.txt && G3X_COMPAT=6d G3X_SNAPSHOT=c6.png ./compat6d >compat_6d.txt || fail=1
+python3 - compat_default.txt compat_6d.txt <<'PY' || fail=1
+import math, sys
+def read(f):
+    return {l.split()[0]: [float(x) for x in l.split()[1:]] for l in open(f) if l.strip()}
+d, c = read(sys.argv[1]), read(sys.argv[2])
+s = 10 / math.sqrt(2)  # the default light (pi/4, pi/4, 10): (5, 5, 7.0711)
+want_default = {"light-after-main": [1, 2, 3], "camera-cartesian": [5, 2, 3], "camera-theta":
+                [math.sqrt(38) * math.cos(1.0) * math.sqrt(29 / 38), math.sqrt(38) * math.sin(1.0) * math.sqrt(29 / 38), 3],
+                "light-cartesian": [1, 5, 4], "gl-light-ambient": [0.25, 0.5, 0.75]}
+# 6d: the light re-placed from its spherical coordinates in MainStart; the Cartesian setters
+# re-place from theta = atan(x/y) (x and y swap); SetCameraTheta only stores; the colour set in
+# init() never reaches GL (white stays).
+want_6d = {"light-after-main": [5, 5, s], "camera-cartesian": [2, 5, 3], "camera-theta": [2, 5, 3],
+           "light-cartesian": [5, 1, 4], "gl-light-ambient": [1, 1, 1]}
+bad = []
+for name, got, want in (("default", d, want_default), ("6d", c, want_6d)):
+    for k, v in want.items():
+        if k not in got or any(abs(a - b) > 2e-3 for a, b in zip(got[k], v)):
+            bad.append("%s %s: %s, not %s" % (name, k, got.get(k), [round(x, 4) for x in v]))
+if bad: print("FAIL: G3X_COMPAT: " + "; ".join(bad)); sys.exit(1)
+PY
+G3X_COMPAT=5.0 G3X_SNAPSHOT=c5.png ./compat6d >/dev/null 2>compat_bad.txt
+grep -q 'G3X_COMPAT must be "6d"' compat_bad.txt || { echo "FAIL: no message for G3X_COMPAT=5.0"; fail=1; }
+
 # The window under Xvfb: libg3x's mouse and keys, a key action, a snapshot, ESC runs exit().
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   cc -std=c99 "$progs/interactive.c" $flags -o interactive || { echo "FAIL: interactive.c"; exit 1; }
