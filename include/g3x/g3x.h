@@ -28,6 +28,7 @@
 #include "g3x_geom.h"
 #include "g3x_transfo.h"
 #include "g3x_quaternions.h"
+#include "g3x_pnm.h"
 #include "g3x_colors.h"
 #include "g3x_tools.h"
 #include "g3x_material.h"

@@ -6,6 +6,7 @@
 #include <g3x/g3x_colors.h>
 #include <g3x/g3x_geom.h>
 #include <g3x/g3x_quaternions.h>
+#include <g3x/g3x_pnm.h>
 #include <g3x/g3x_tools.h>
 #include <g3x/g3x_transfo.h>
 #include <g3x/g3x_types.h> /* twice: the include guards hold */
@@ -114,6 +115,16 @@ static double quaternions_check(void) {
   return g3x_QuatNorm(q) + g3x_QuatSqrNorm(p) + M.m[0] + c.x;
 }
 
+/* --- g3x_pnm.h ---------------------------------------------------------------------------- */
+static int pnm_check(void) {
+  G3Xpnm* img = NULL;
+  char comment[] = "";
+  int ok = g3x_PnmAlloc(&img, 4, 4, 3, 256) && g3x_PnmWrite(img, "/dev/null", '6', comment);
+  ok = ok && !g3x_PnmRead(&img, "/nonexistent.ppm", G3X_NO_MPEG_SETUP);
+  ok = ok && !g3x_ImageRead(&img, "/nonexistent.png", G3X_MPEG_SETUP, G3X_NO_RELOAD);
+  return ok + g3x_PnmFree(&img);
+}
+
 /* --- g3x_tools.h --------------------------------------------------------------------------- */
 static double tools_check(void) {
   G3Xclock c;
@@ -170,6 +181,6 @@ static double colors_check(void) {
 }
 
 int main(void) {
-  printf("%f %f %d %f %f\n", types_check(0.5), geom_check(), (int)transfo_check(), colors_check(), tools_check() + quaternions_check());
+  printf("%f %f %d %f %f\n", types_check(0.5), geom_check(), (int)transfo_check(), colors_check(), tools_check() + quaternions_check() + pnm_check());
   return EXIT_SUCCESS;
 }
