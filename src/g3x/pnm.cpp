@@ -22,9 +22,17 @@ namespace {
 
 void message(const std::string& what) { std::fprintf(stderr, "[g3x] %s\n", what.c_str()); }
 
-// The images g3x_ImageRead keeps for reuse (RELOAD false), by file name.
-std::map<std::string, G3Xpnm*>& kept() {
-  static std::map<std::string, G3Xpnm*> images;
+// The images g3x_ImageRead keeps for reuse (RELOAD false), by file name; freed at exit.
+struct Kept : std::map<std::string, G3Xpnm*> {
+  ~Kept() {
+    for (auto& k : *this) {
+      std::free(k.second->map);
+      std::free(k.second);
+    }
+  }
+};
+Kept& kept() {
+  static Kept images;
   return images;
 }
 
