@@ -40,6 +40,10 @@ struct ViewState {
   // Mouse.
   bool leftDown = false, middleDown = false, dragged = false;
   double pressX = 0, pressY = 0, lastX = 0, lastY = 0;
+  // The pointer as the motion events give it (a press uses this, not the pointer's position
+  // when the press is handled, which a loaded machine may process after later moves).
+  double pointerX = 0, pointerY = 0;
+  bool pointerKnown = false;
 
   Probe probe;
   std::unique_ptr<Picker> picker;  ///< rebuilt when the geometry changes

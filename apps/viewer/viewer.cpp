@@ -90,8 +90,8 @@ void onChar(GLFWwindow* w, unsigned int c) {
 
 void onMouseButton(GLFWwindow* w, int button, int action, int) {
   ViewState& s = *stateOf(w);
-  double x, y;
-  glfwGetCursorPos(w, &x, &y);
+  double x = s.pointerX, y = s.pointerY;
+  if (!s.pointerKnown) glfwGetCursorPos(w, &x, &y);
   if (action == GLFW_PRESS && (ImGui::GetIO().WantCaptureMouse || x >= s.viewWidth || y >= s.viewHeight)) return;
   const bool down = action == GLFW_PRESS;
   if (button == GLFW_MOUSE_BUTTON_LEFT) {
@@ -112,6 +112,9 @@ void onMouseButton(GLFWwindow* w, int button, int action, int) {
 
 void onCursor(GLFWwindow* w, double x, double y) {
   ViewState& s = *stateOf(w);
+  s.pointerX = x;
+  s.pointerY = y;
+  s.pointerKnown = true;
   if (s.leftDown || s.middleDown) mouseDrag(s, x, y);
 }
 

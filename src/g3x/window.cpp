@@ -363,8 +363,12 @@ void onChar(GLFWwindow*, unsigned int c) {
   std::fprintf(stderr, "KEY '%c' (%u) : nothing attached\n", c < 128 ? static_cast<char>(c) : '?', c);
 }
 
+bool gPointerKnown = false;  // gLastX/gLastY come from a motion event
+
 void onButton(GLFWwindow* w, int button, int action, int) {
-  glfwGetCursorPos(w, &gLastX, &gLastY);
+  // Where the motion events left the pointer: querying it here would skip moves that a loaded
+  // machine has not handled yet, and shorten the drag.
+  if (!gPointerKnown) glfwGetCursorPos(w, &gLastX, &gLastY);
   if (action == GLFW_PRESS && (ImGui::GetIO().WantCaptureMouse || gLastX >= state().width)) return;
   if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) {  // g3x_GetClic
     State& s = state();
@@ -381,6 +385,7 @@ void onCursor(GLFWwindow*, double x, double y) {
   const float dx = static_cast<float>(x - gLastX), dy = static_cast<float>(y - gLastY);
   gLastX = x;
   gLastY = y;
+  gPointerKnown = true;
   s.mousePos = G3Xpoint{x, s.height - y, 0.0};
   if (!gLeft && !gMiddle) {
     if (s.mouseMoveAction && x < s.width) s.mouseMoveAction(s.mousePos);

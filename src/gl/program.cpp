@@ -168,6 +168,7 @@ struct WindowState {
   bool left = false, middle = false, lightMode = false, animate = false, axes = false;
   bool png = false, jpg = false, fullscreen = false;
   double lastX = 0, lastY = 0;
+  bool pointerKnown = false;  // lastX/lastY come from a motion event
   int height = 0;
 };
 
@@ -231,7 +232,10 @@ int Program::runWindow() {
     });
     glfwSetMouseButtonCallback(window.handle(), [](GLFWwindow* w, int button, int action, int) {
       WindowState& s = *stateOf(w);
-      glfwGetCursorPos(w, &s.lastX, &s.lastY);
+      // The drag starts where the motion events left the pointer (lastX/lastY, kept by the
+      // cursor callback); querying the pointer here would skip moves a loaded machine has
+      // not handled yet.
+      if (!s.pointerKnown) glfwGetCursorPos(w, &s.lastX, &s.lastY);
       if (button == GLFW_MOUSE_BUTTON_LEFT) s.left = action == GLFW_PRESS;
       if (button == GLFW_MOUSE_BUTTON_MIDDLE) s.middle = action == GLFW_PRESS;
       if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS) s.lightMode = !s.lightMode;
@@ -241,6 +245,7 @@ int Program::runWindow() {
       const float dx = static_cast<float>(x - s.lastX), dy = static_cast<float>(y - s.lastY);
       s.lastX = x;
       s.lastY = y;
+      s.pointerKnown = true;
       if (s.left && s.lightMode && !s.frame->lights.empty()) {
         orbitLight(s.frame->lights[0], dx, dy);
       } else if (s.left) {

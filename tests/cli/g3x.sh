@@ -213,7 +213,8 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   Xvfb :$disp -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
   xvfb=$!
   trap 'kill $xvfb 2>/dev/null' EXIT
-  for i in $(seq 50); do [ -e /tmp/.X11-unix/X$disp ] && break; sleep 0.1; done
+  # Until the server answers (up to 20 s: a loaded machine starts it slowly).
+  for i in $(seq 200); do xdpyinfo -display :$disp >/dev/null 2>&1 && break; sleep 0.1; done
   DISPLAY=:$disp ./interactive >state.txt 2>win.log &
   prog=$!
   wid=""

@@ -30,7 +30,8 @@ for n in $(seq 171 210); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] |
 Xvfb :$disp -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null' EXIT
-for i in $(seq 50); do [ -e /tmp/.X11-unix/X$disp ] && break; sleep 0.1; done
+# Until the server answers (up to 20 s: a loaded machine starts it slowly).
+for i in $(seq 200); do xdpyinfo -display :$disp >/dev/null 2>&1 && break; sleep 0.1; done
 fail=0
 for scene in ffscene ffscene2; do
 DISPLAY=:$disp LIBGL_ALWAYS_SOFTWARE=1 timeout 60 ./reference_$scene ref_$scene.ppm 2>ref.err \

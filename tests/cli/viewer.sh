@@ -21,7 +21,8 @@ for n in $(seq 90 130); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] ||
 Xvfb :$disp -screen 0 1400x800x24 -nolisten tcp >/dev/null 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null' EXIT
-for i in $(seq 50); do [ -e /tmp/.X11-unix/X$disp ] && break; sleep 0.1; done
+# Until the server answers (up to 20 s: a loaded machine starts it slowly).
+for i in $(seq 200); do xdpyinfo -display :$disp >/dev/null 2>&1 && break; sleep 0.1; done
 export DISPLAY=:$disp
 
 # 1. --frames N --screenshot: the 3D view alone, equal to the headless render.
