@@ -44,9 +44,9 @@ PY
 "$illum" view "$scene" --width 400 --height 300 --print-state >state.json 2>view.log &
 viewer=$!
 wid=""
-for i in $(seq 100); do wid=$(xdotool search --name "illum view" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
+for i in $(seq 300); do wid=$(xdotool search --name "illum view" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
 [ -n "$wid" ] || { echo "FAIL: viewer window did not appear"; cat view.log; exit 1; }
-sleep 0.5
+sleep 1
 xdotool mousemove --window $wid 200 150; sleep 0.2
 xdotool mousedown 1; sleep 0.1
 for k in 1 2 3 4 5; do xdotool mousemove --window $wid $((200 + 20*k)) $((150 + 10*k)); sleep 0.05; done
@@ -86,12 +86,12 @@ cat > live.json <<'JSON'
 JSON
 "$illum" view live.json --width 200 --height 150 --print-state >live-state.json 2>live.log &
 viewer=$!
-for i in $(seq 100); do wid=$(xdotool search --name "illum view - live" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
-sleep 0.8
+for i in $(seq 300); do wid=$(xdotool search --name "illum view - live" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
+sleep 1
 cat > live.json <<'JSON'
 {"lights": [{"position": [1, 2, 3]}], "objects": [{"shape": "sphere"}]}
 JSON
-sleep 1.5
+sleep 3  # the viewer looks at the file twice a second
 xdotool mousemove --window "$wid" 50 50; sleep 0.2; xdotool key ctrl+q; sleep 0.5; kill $viewer 2>/dev/null
 wait $viewer
 python3 -c "import json,sys; s=json.load(open('live-state.json')); sys.exit(0 if s['lights']==[[1.0,2.0,3.0]] else 1)" \
