@@ -40,6 +40,8 @@ Image8 to8bit(const Image& img, bool srgb = false);
 void writePng(const Image8& img, const std::string& path);
 /// Writes a JPEG (quality 1..100, default 95) atomically, like writePng.
 void writeJpeg(const Image8& img, const std::string& path, int quality = 95);
+/// Writes `bytes` to `path` atomically, like writePng (any file format); throws InputError.
+void writeFileAtomically(const std::string& path, const std::string& bytes);
 /// Reads a PNG (or any format stb_image reads) into 8-bit RGB; throws InputError.
 Image8 readImage8(const std::string& path);
 

@@ -90,6 +90,13 @@ void writeAtomically(const std::string& path, Encode encode) {
 }
 }  // namespace
 
+void writeFileAtomically(const std::string& path, const std::string& bytes) {
+  writeAtomically(path, [&](PngSink* sink) {
+    writeCallback(sink, const_cast<char*>(bytes.data()), static_cast<int>(bytes.size()));
+    return 1;
+  });
+}
+
 void writePng(const Image8& img, const std::string& path) {
   const std::string bytes = encodePng(img.rgb.data(), img.width, img.height);
   writeAtomically(path, [&](PngSink* sink) {

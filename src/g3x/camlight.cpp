@@ -20,6 +20,12 @@ Camera State::camera() const {
 }
 
 namespace {
+// libg3x's θ of a Cartesian position: atan(x/y), π/2 when y is zero (not the inverse of the
+// spherical form: it is the angle from the y axis).
+double libg3xTheta(const G3Xpoint& p) {
+  return std::fabs(p.y) < 1e-20 ? 0.5 * 3.14159265358979323846 : std::atan(p.x / p.y);
+}
+
 G3Xvector spherical(double theta, double phi, double dist) {
   return G3Xvector{dist * std::cos(theta) * std::cos(phi), dist * std::sin(theta) * std::cos(phi), dist * std::sin(phi)};
 }
@@ -65,7 +71,7 @@ void g3x_SetCameraCartesian(G3Xpoint pos, G3Xpoint tar) {
   // libg3x: dist = |pos|, φ = asin(z/dist), θ = atan(x/y) (not the inverse of the spherical form).
   s.cam.dist = std::sqrt(pos.x * pos.x + pos.y * pos.y + pos.z * pos.z);
   s.cam.phi = s.cam.dist > 0 ? std::asin(pos.z / s.cam.dist) : 0.0;
-  s.cam.theta = std::fabs(pos.y) < 1e-20 ? 0.5 * 3.14159265358979323846 : std::atan(pos.x / pos.y);
+  s.cam.theta = illum::g3x::libg3xTheta(pos);
   s.cam.upv = G3Xvector{0, 0, 1};
   // 6d then re-places the eye from those coordinates (about the origin): x and y swap for y > 0.
   if (illum::g3x::compat6d()) g3x_SetCameraSpheric4(s.cam.theta, s.cam.phi, s.cam.dist, tar);
@@ -113,7 +119,7 @@ void g3x_SetLightCartesian(G3Xpoint pos) {
   l.dist = std::sqrt(pos.x * pos.x + pos.y * pos.y + pos.z * pos.z);
   l.phi = l.dist > 0 ? std::asin(pos.z / l.dist) : 0.0;
   if (illum::g3x::compat6d()) {  // 6d: θ = atan(x/y), then re-placed from (θ, φ, dist)
-    l.theta = std::fabs(pos.y) < 1e-20 ? 0.5 * 3.14159265358979323846 : std::atan(pos.x / pos.y);
+    l.theta = illum::g3x::libg3xTheta(pos);
     g3x_SetLightSpheric(l.theta, l.phi, l.dist);
   } else {
     l.theta = std::atan2(pos.y, pos.x);

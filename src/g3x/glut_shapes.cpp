@@ -148,6 +148,21 @@ Shape sphere(float radius, int slices, int stacks, bool wire) {
   return s;
 }
 
+// The wire side of a cone or cylinder as freeglut draws it: one GL_LINES batch of the slices
+// generators, from ring `first` (its vertices first .. first + slices - 1) to ring `last`,
+// then `loops` line loops round the consecutive rings from `first`.
+static void wireSides(Shape& s, int first, int last, int slices, int loops) {
+  std::vector<std::uint16_t> generators, rings;
+  for (int j = 0; j < slices; ++j) {
+    generators.push_back(idx(first + j));
+    generators.push_back(idx(last + j));
+  }
+  for (int i = 0; i < loops; ++i)
+    for (int j = 0; j < slices; ++j) rings.push_back(idx(first + i * slices + j));
+  s.batches.push_back(lines(Mode::Lines, std::move(generators), 1, 2 * slices));
+  s.batches.push_back(lines(Mode::LineLoop, std::move(rings), loops, slices));
+}
+
 Shape cone(float base, float height, int slices, int stacks, bool wire) {
   Shape s;
   if (slices < 1 || stacks < 1) return s;
@@ -171,15 +186,7 @@ Shape cone(float base, float height, int slices, int stacks, bool wire) {
   // The first vertex of side ring i.
   auto side = [slices](int i) { return 1 + (i + 1) * slices; };
   if (wire) {
-    std::vector<std::uint16_t> generators, rings;
-    for (int j = 0; j < slices; ++j) {
-      generators.push_back(idx(side(0) + j));
-      generators.push_back(idx(side(stacks) + j));
-    }
-    for (int i = 0; i < stacks; ++i)
-      for (int j = 0; j < slices; ++j) rings.push_back(idx(side(i) + j));
-    s.batches.push_back(lines(Mode::Lines, std::move(generators), 1, 2 * slices));
-    s.batches.push_back(lines(Mode::LineLoop, std::move(rings), stacks, slices));
+    wireSides(s, side(0), side(stacks), slices, stacks);  // the apex ring is no loop
     return s;
   }
   std::vector<std::uint16_t> st;
@@ -212,15 +219,7 @@ Shape cylinder(float radius, float height, int slices, int stacks, bool wire) {
   // The first vertex of side ring i; side(stacks + 1) is the top ring.
   auto side = [slices](int i) { return 1 + (i + 1) * slices; };
   if (wire) {
-    std::vector<std::uint16_t> generators, rings;
-    for (int j = 0; j < slices; ++j) {
-      generators.push_back(idx(side(0) + j));
-      generators.push_back(idx(side(stacks) + j));
-    }
-    for (int i = 0; i <= stacks; ++i)
-      for (int j = 0; j < slices; ++j) rings.push_back(idx(side(i) + j));
-    s.batches.push_back(lines(Mode::Lines, std::move(generators), 1, 2 * slices));
-    s.batches.push_back(lines(Mode::LineLoop, std::move(rings), stacks + 1, slices));
+    wireSides(s, side(0), side(stacks), slices, stacks + 1);
     return s;
   }
   std::vector<std::uint16_t> st;

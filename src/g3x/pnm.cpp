@@ -1,8 +1,6 @@
 // libg3x's PNM images (include/g3x/g3x_pnm.h): our own reader and writer of the Netpbm formats
 // P1-P6 (netpbm.sourceforge.net/doc/pnm.html), and any other format through illum's image
 // reader (stb_image).
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -210,43 +208,42 @@ bool g3x_PnmWrite(G3Xpnm* img, const char* filename, char mode, char* comment) {
     message(std::string("g3x_PnmWrite: a ") + std::to_string(img->layer) + "-layer image cannot be written as P" + mode);
     return false;
   }
-  // Written to a temporary file beside it, then renamed: the file appears whole or not at all.
-  const std::string tmp = std::string(filename) + ".tmp" + std::to_string(getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) {
-    message(std::string(filename) + ": cannot write (" + std::strerror(errno) + ")");
-    return false;
-  }
+  // The whole file in memory, then written atomically (it appears whole or not at all).
+  std::string out;
+  auto put = [&out](const char* format, auto... args) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, format, args...);
+    out += buf;
+  };
   const std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
-  std::fprintf(f, "P%c\n# %s - %s\n", mode, filename, date);
-  if (comment && *comment) std::fprintf(f, "# %s\n", comment);
-  std::fprintf(f, "%d %d\n", img->width, img->height);
-  if (mode != '1' && mode != '4') std::fprintf(f, "%d\n", img->depth - 1);
+  put("P%c\n# %s - %s\n", mode, filename, date);
+  if (comment && *comment) put("# %s\n", comment);
+  put("%d %d\n", img->width, img->height);
+  if (mode != '1' && mode != '4') put("%d\n", img->depth - 1);
   const std::size_t n = static_cast<std::size_t>(img->width) * img->height * layer;
-  bool ok = true;
   if (mode == '4') {  // rows of bits: a non-zero byte is a 1
-    std::vector<uchar> row((img->width + 7) / 8);
-    for (int y = 0; y < img->height && ok; ++y) {
+    std::vector<char> row((img->width + 7) / 8);
+    for (int y = 0; y < img->height; ++y) {
       std::fill(row.begin(), row.end(), 0);
       for (int x = 0; x < img->width; ++x)
-        if (img->map[static_cast<std::size_t>(y) * img->width + x]) row[x / 8] |= 1 << (7 - x % 8);
-      ok = std::fwrite(row.data(), 1, row.size(), f) == row.size();
+        if (img->map[static_cast<std::size_t>(y) * img->width + x]) row[x / 8] |= static_cast<char>(1 << (7 - x % 8));
+      out.append(row.data(), row.size());
     }
   } else if (mode == '5' || mode == '6') {
-    ok = std::fwrite(img->map, 1, n, f) == n;
+    out.append(reinterpret_cast<const char*>(img->map), n);
   } else {
-    for (std::size_t i = 0; i < n && ok; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       const unsigned v = mode == '1' ? (img->map[i] ? 1u : 0u) : img->map[i];  // P1 holds bits
-      ok = std::fprintf(f, "%u%c", v, (i + 1) % 16 ? ' ' : '\n') > 0;
+      put("%u%c", v, (i + 1) % 16 ? ' ' : '\n');
     }
-    std::fputc('\n', f);
+    out += '\n';
   }
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok || std::rename(tmp.c_str(), filename) != 0) {
-    std::remove(tmp.c_str());
-    message(std::string(filename) + ": cannot write");
+  try {
+    illum::writeFileAtomically(filename, out);
+  } catch (const illum::InputError& e) {
+    message(e.what());
     return false;
   }
   return true;

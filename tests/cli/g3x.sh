@@ -9,10 +9,8 @@ illum=$1 src=$2 tmp=$3
 build=$(dirname "$illum")
 rm -rf "$tmp" && mkdir -p "$tmp" && cd "$tmp"
 fail=0
-flags=$(PKG_CONFIG_PATH="$build" pkg-config --cflags --libs g3x) || { echo "FAIL: pkg-config g3x"; exit 1; }
-# In the sanitizer build libg3x.so is instrumented: the programs must be too (the ASan runtime
-# has to come first in the process).
-if ldd "$build/libg3x.so" 2>/dev/null | grep -q libasan; then flags="$flags -fsanitize=address,undefined"; fi
+source "$src/tests/cli/common.bash"
+flags=$(g3x_flags "$build") || { echo "FAIL: pkg-config g3x"; exit 1; }
 progs="$src/tests/g3x/programs"
 for std in c99 c11; do
   cc -std=$std -Wall -Wextra -Werror "$progs/sphere.c" $flags -o sphere_$std || { echo "FAIL: sphere.c as $std"; fail=1; }
@@ -45,14 +43,11 @@ JSON
 "$illum" render sphere.json --width 400 --height 300 -o ref_course.png -q
 PYTHONPATH="$src/tests/cli" python3 - <<'PY' || fail=1
 import sys
-from png import read
+from png import read, compare
 def within(a, b, tol=3):
     A, B = read(a), read(b)
     if A[:2] != B[:2]: return 0.0, "sizes %s %s" % (A[:2], B[:2])
-    n = A[0] * A[1]
-    ok = sum(1 for y in range(A[1]) for x in range(A[0])
-             if max(abs(A[2][y][3*x+k] - B[2][y][3*x+k]) for k in range(3)) <= tol)
-    return ok / n, ""
+    return compare(A, B, tol)[1], ""
 bad = []
 f, why = within("ff.png", "ref_ff.png")
 if f < 0.99: bad.append("fixed-function vs illum opengl per vertex: %.4f %s" % (f, why))
@@ -74,8 +69,7 @@ PY
 # Installed (cmake --install, what make install runs) into a prefix: the relocatable g3x.pc
 # there builds the same program, which draws the same picture.
 if cmake --install "$build" --prefix "$tmp/prefix" >install.log 2>&1; then
-  iflags=$(PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --cflags --libs g3x)
-  if ldd "$build/libg3x.so" 2>/dev/null | grep -q libasan; then iflags="$iflags -fsanitize=address,undefined"; fi
+  iflags=$(g3x_flags "$tmp/prefix/lib/pkgconfig" "$build")
   cc -std=c99 -Wall -Wextra -Werror "$progs/sphere.c" $iflags -o sphere_installed || { echo "FAIL: build against the installed g3x.pc"; fail=1; }
   ldd sphere_installed | grep -q "$tmp/prefix/lib/pkgconfig/../../lib/libg3x.so" || { echo "FAIL: not linked with the installed libg3x.so"; ldd sphere_installed; fail=1; }
   G3X_SNAPSHOT=installed.png ./sphere_installed && cmp -s installed.png ff.png || { echo "FAIL: the installed build draws differently"; fail=1; }
@@ -209,12 +203,7 @@ grep -q 'G3X_COMPAT must be "6d"' compat_bad.txt || { echo "FAIL: no message for
 # The window under Xvfb: libg3x's mouse and keys, a key action, a snapshot, ESC runs exit().
 if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   cc -std=c99 "$progs/interactive.c" $flags -o interactive || { echo "FAIL: interactive.c"; exit 1; }
-  for n in $(seq 131 170); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] || { disp=$n; break; }; done
-  Xvfb :$disp -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
-  xvfb=$!
-  trap 'kill $xvfb 2>/dev/null' EXIT
-  # Until the server answers (up to 20 s: a loaded machine starts it slowly).
-  for i in $(seq 200); do xdpyinfo -display :$disp >/dev/null 2>&1 && break; sleep 0.1; done
+  start_xvfb 131 170 1024x768x24
   DISPLAY=:$disp ./interactive >state.txt 2>win.log &
   prog=$!
   wid=""
@@ -278,10 +267,10 @@ PY
     if [ -s help.png ]; then
       PYTHONPATH="$src/tests/cli" python3 - <<'PY' || fail=1
 import subprocess, sys
+from png import read_ppm, pixel
 subprocess.run(["convert", "help.png", "-depth", "8", "help.ppm"], check=True)
-data = open("help.ppm", "rb").read().split(b"\n", 3)
-w, h = map(int, data[1].split()); pix = data[3]
-px = lambda x, y: tuple(pix[3 * (y * w + x):3 * (y * w + x) + 3])  # from the top left
+img = read_ppm("help.ppm")
+px = lambda x, y: pixel(img, x, y)  # from the top left
 bad = []
 if not all(110 <= c <= 150 for c in px(30, 285)): bad.append("panel over the background: %s" % (px(30, 285),))
 if px(5, 5) != (255, 255, 255): bad.append("outside the panel: %s" % (px(5, 5),))

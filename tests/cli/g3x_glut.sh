@@ -12,8 +12,8 @@ illum=$1 src=$2 tmp=$3
 build=$(dirname "$illum")
 rm -rf "$tmp" && mkdir -p "$tmp" && cd "$tmp"
 fail=0
-flags=$(PKG_CONFIG_PATH="$build" pkg-config --cflags --libs g3x) || { echo "FAIL: pkg-config g3x"; exit 1; }
-if ldd "$build/libg3x.so" 2>/dev/null | grep -q libasan; then flags="$flags -fsanitize=address,undefined"; fi
+source "$src/tests/cli/common.bash"
+flags=$(g3x_flags "$build") || { echo "FAIL: pkg-config g3x"; exit 1; }
 prog="$src/tests/g3x/programs/glut_shapes.c"
 for std in c99 c11; do
   cc -std=$std -Wall -Wextra -Werror "$prog" $flags -o glut_$std || { echo "FAIL: glut_shapes.c as $std"; fail=1; }

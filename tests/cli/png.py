@@ -44,3 +44,29 @@ def read(path):
 
 def pixel(img, x, y):
     return tuple(img[2][y][3 * x:3 * x + 3])
+
+
+def read_ppm(path):
+    """A binary PPM (P6, maxval 255, no comments) as read() gives a PNG: (w, h, rows)."""
+    d = open(path, 'rb').read()
+    magic, w, h, maxval, pix = d.split(None, 4)
+    if magic != b'P6' or maxval != b'255':
+        raise ValueError(path + ': not an 8-bit binary PPM')
+    w, h = int(w), int(h)
+    return w, h, [bytearray(pix[y * w * 3:(y + 1) * w * 3]) for y in range(h)]
+
+
+def compare(a, b, tol=3):
+    """Two images of the same size: (fraction of pixels equal, fraction whose largest channel
+    difference is at most tol, the largest difference)."""
+    w, h = a[0], a[1]
+    equal = near = worst = 0
+    for y in range(h):
+        ra, rb = a[2][y], b[2][y]
+        for x in range(3 * w, 0, -3):
+            d = max(abs(ra[x - 3] - rb[x - 3]), abs(ra[x - 2] - rb[x - 2]), abs(ra[x - 1] - rb[x - 1]))
+            equal += d == 0
+            near += d <= tol
+            worst = max(worst, d)
+    n = w * h
+    return equal / n, near / n, worst

@@ -17,12 +17,8 @@ env -u DISPLAY -u WAYLAND_DISPLAY "$illum" view "$scene" 2>err.txt; rc=$?
   || { echo "FAIL: no-display message (rc $rc)"; cat err.txt; fail=1; }
 
 # A private X server for this test.
-for n in $(seq 90 130); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] || { disp=$n; break; }; done
-Xvfb :$disp -screen 0 1400x800x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null' EXIT
-# Until the server answers (up to 20 s: a loaded machine starts it slowly).
-for i in $(seq 200); do xdpyinfo -display :$disp >/dev/null 2>&1 && break; sleep 0.1; done
+source "$src/tests/cli/common.bash"
+start_xvfb 90 130 1400x800x24
 export DISPLAY=:$disp
 
 # 1. --frames N --screenshot: the 3D view alone, equal to the headless render.

@@ -59,3 +59,19 @@ TEST(Image, FailedWriteLeavesNothingAndThrowsInputError) {
   EXPECT_THROW(writePng(img, "/nonexistent-dir/x.png"), InputError);
   EXPECT_THROW(writeJpeg(img, "/nonexistent-dir/x.jpg"), InputError);
 }
+
+TEST(Image, WriteFileAtomicallyWritesTheBytesOrNothing) {
+  fs::create_directories(ILLUM_TEST_TMP);
+  const std::string path = std::string(ILLUM_TEST_TMP) + "/bytes.bin";
+  const std::string bytes("P5\n1 2\n255\n\0\xff", 13);
+  writeFileAtomically(path, bytes);
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  ASSERT_NE(f, nullptr);
+  char back[32];
+  const std::size_t n = std::fread(back, 1, sizeof back, f);
+  std::fclose(f);
+  EXPECT_EQ(std::string(back, n), bytes);
+  for (const auto& e : fs::directory_iterator(ILLUM_TEST_TMP))  // no temporary file left
+    EXPECT_EQ(e.path().filename().string().find("bytes.bin.tmp"), std::string::npos);
+  EXPECT_THROW(writeFileAtomically("/nonexistent-dir/x.bin", bytes), InputError);
+}

@@ -1,0 +1,23 @@
+# Shared steps of the shell tests (sourced, not a test itself: the tests are tests/cli/*.sh).
+
+# g3x_flags BUILD_DIR: the compiler and linker flags of a libg3x program from the g3x.pc in
+# BUILD_DIR (or any folder holding a g3x.pc); with the sanitizers when libg3x.so was built with
+# them (the ASan runtime has to come first in the process). Fails if pkg-config does.
+g3x_flags() {
+  local pcdir=$1 libdir=${2:-$1} flags
+  flags=$(PKG_CONFIG_PATH="$pcdir" pkg-config --cflags --libs g3x) || return 1
+  if ldd "$libdir/libg3x.so" 2>/dev/null | grep -q libasan; then flags="$flags -fsanitize=address,undefined"; fi
+  echo "$flags"
+}
+
+# start_xvfb FIRST LAST GEOMETRY: a private X server on the first free display in FIRST..LAST
+# (each script has its own range), stopped when the script exits; returns once it answers (up
+# to 20 s: a loaded machine starts it slowly). Sets disp.
+start_xvfb() {
+  local n
+  for n in $(seq "$1" "$2"); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] || { disp=$n; break; }; done
+  Xvfb :$disp -screen 0 "$3" -nolisten tcp >/dev/null 2>&1 &
+  _xvfb_pid=$!
+  trap 'kill $_xvfb_pid 2>/dev/null; wait $_xvfb_pid 2>/dev/null' EXIT  # gone before the next test picks a display
+  for n in $(seq 200); do xdpyinfo -display :$disp >/dev/null 2>&1 && break; sleep 0.1; done
+}
