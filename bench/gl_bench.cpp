@@ -335,13 +335,16 @@ class MinimalGl {
     glEnable(GL_DEPTH_TEST);
     if (!meshes_.empty()) {
       glUseProgram(meshProgram_);
-      glDisable(GL_CULL_FACE);
+      // The bench's meshes are solids seen from outside: back faces culled, as illum does.
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
       for (std::size_t i = 0; i < meshes_.size(); ++i) {
         if (meshes_.size() > 1) meshUniforms_[i].set();
         const MinimalMesh& m = meshes_[i] ? *meshes_[i] : *sphere_;
         glBindVertexArray(m.vao);
         glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
       }
+      glDisable(GL_CULL_FACE);
     }
     if (!sphereUniforms_.empty()) {
       glUseProgram(sphereProgram_);
@@ -370,7 +373,8 @@ class MinimalGl {
 
 class ImmediateGl {
  public:
-  ImmediateGl(const Scene& s, int w, int h) : scene_(s), width_(w), height_(h) {
+  // cull: back faces culled (GL_CULL_FACE, GL_BACK), as libg3x 6e's demos leave the state.
+  ImmediateGl(const Scene& s, int w, int h, bool cull) : scene_(s), width_(w), height_(h), cull_(cull) {
     sphere_ = makeSphere(1.0f, 32);  // glutSolidSphere(1, 32, 16)
     for (const Object& o : s.objects)
       if (o.kind == Object::Kind::Mesh) {
@@ -398,6 +402,12 @@ class ImmediateGl {
   }
   void frame() const {
     glViewport(0, 0, width_, height_);
+    if (cull_) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+    } else {
+      glDisable(GL_CULL_FACE);
+    }
     const glm::vec3 bg = scene_.background;
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -455,6 +465,7 @@ class ImmediateGl {
 
   const Scene& scene_;
   int width_, height_;
+  bool cull_;
   Mesh sphere_;
   std::vector<Mesh> meshes_;
   glm::mat4 projection_, view_;
@@ -466,7 +477,9 @@ struct Row {
   std::string scene;
   std::size_t triangles = 0, sphereTriangles = 0, spheres = 0;
   Stats illum, minimal, illumPerVertex, minimalPerVertex, minimalTransformOnly, immediate;
-  std::string check, checkPerVertex, checkTransformOnly;
+  Stats illumNoCull, immediateCull;
+  int culled = 0, meshDraws = 0;  // illum's draws that culled back faces, of its mesh draws
+  std::string check, checkPerVertex, checkTransformOnly, checkNoCull;
   std::size_t coverIllum = 0, coverImmediate = 0;
 };
 
@@ -568,11 +581,13 @@ int main(int argc, char** argv) {
       auto minimalTf = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerPixelTransformOnly);
       compat->makeCurrent();
       glPushAttrib(GL_ALL_ATTRIB_BITS);
-      ImmediateGl imm(b.scene, opt.width, opt.height);
-      illum::gl::DrawOptions pp, pv;
-      pp.width = pv.width = opt.width;
-      pp.height = pv.height = opt.height;
+      ImmediateGl imm(b.scene, opt.width, opt.height, false);
+      ImmediateGl immCull(b.scene, opt.width, opt.height, true);
+      illum::gl::DrawOptions pp, pv, noCull;
+      pp.width = pv.width = noCull.width = opt.width;
+      pp.height = pv.height = noCull.height = opt.height;
       pv.shading = illum::gl::Shading::PerVertex;
+      noCull.cullSolids = false;
       const auto onCore = [&] { core->makeCurrent(); coreFb->bind(); };
       const auto onCompat = [&] { compat->makeCurrent(); compatFb->bind(); };
       const std::vector<Stats> st = measure({{onCore, [&] { renderer->draw(b.scene, pp); }},
@@ -580,7 +595,9 @@ int main(int argc, char** argv) {
                                              {onCompat, [&] { imm.frame(); }},
                                              {onCore, [&] { renderer->draw(b.scene, pv); }},
                                              {onCore, [&] { minimalPv->frame(); }},
-                                             {onCore, [&] { minimalTf->frame(); }}},
+                                             {onCore, [&] { minimalTf->frame(); }},
+                                             {onCore, [&] { renderer->draw(b.scene, noCull); }},
+                                             {onCompat, [&] { immCull.frame(); }}},
                                             opt);
       row.illum = st[0];
       row.minimal = st[1];
@@ -588,6 +605,8 @@ int main(int argc, char** argv) {
       row.illumPerVertex = st[3];
       row.minimalPerVertex = st[4];
       row.minimalTransformOnly = st[5];
+      row.illumNoCull = st[6];
+      row.immediateCull = st[7];
 
       // Light checks: the same pixels from illum and the minimal programs; immediate mode
       // covers about the same pixels (another model, Gouraud, tessellated spheres).
@@ -599,11 +618,15 @@ int main(int argc, char** argv) {
       if (err != GL_NO_ERROR) std::fprintf(stderr, "gl_bench: GL error 0x%x in immediate mode\n", err);
       onCore();
       renderer->draw(b.scene, pp);
+      row.culled = renderer->culledDraws();
+      for (const Object& o : b.scene.objects) row.meshDraws += o.kind == Object::Kind::Mesh;
       const Image a = coreFb->read();
       minimal->frame();
       row.check = compareImages(a, coreFb->read());
       minimalTf->frame();
       row.checkTransformOnly = compareImages(a, coreFb->read());
+      renderer->draw(b.scene, noCull);
+      row.checkNoCull = compareImages(a, coreFb->read());
       row.coverIllum = coverage(a, b.scene.background);
       renderer->draw(b.scene, pv);
       const Image apv = coreFb->read();
@@ -615,11 +638,12 @@ int main(int argc, char** argv) {
       minimalPv.reset();
       minimalTf.reset();
       std::fprintf(stderr,
-                   "%-9s illum %.2f  minimal %.2f  immediate %.2f  illum per-vertex %.2f  "
+                   "%-9s illum %.2f  minimal %.2f  immediate %.2f (culled %.2f)  illum without culling %.2f  "
+                   "illum per-vertex %.2f  "
                    "pass-through per-vertex %.2f  transform-only per-pixel %.2f ms (%d frames) "
                    "%s; per-vertex %s; transform-only %s\n",
                    b.name.c_str(), row.illum.median, row.minimal.median, row.immediate.median,
-                   row.illumPerVertex.median, row.minimalPerVertex.median, row.minimalTransformOnly.median,
+                   row.immediateCull.median, row.illumNoCull.median, row.illumPerVertex.median, row.minimalPerVertex.median, row.minimalTransformOnly.median,
                    row.illum.frames, row.check.c_str(), row.checkPerVertex.c_str(),
                    row.checkTransformOnly.c_str());
     }
@@ -641,9 +665,9 @@ int main(int argc, char** argv) {
               "interleaved frame by frame (untimed context switches)\n\n",
               opt.width, opt.height, opt.warmup);
   std::printf("| scene | triangles | illum median ms | minimal GL median ms | overhead | "
-              "immediate-mode median ms | immediate / illum | frames | "
-              "illum frame = minimal frame |\n");
-  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|\n");
+              "immediate-mode median ms | immediate / illum | immediate mode, back faces culled, ms | "
+              "that / illum | frames | illum frame = minimal frame |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
   bool allIdentical = true;
   for (const Row& r : rows) {
     const double overhead = 100.0 * (r.illum.median - r.minimal.median) / r.minimal.median;
@@ -651,10 +675,20 @@ int main(int argc, char** argv) {
     if (r.spheres)
       tri = std::to_string(r.spheres) + " exact spheres (illum, minimal: " + std::to_string(12 * r.spheres) +
             " impostor-box triangles; immediate: " + std::to_string(r.sphereTriangles * r.spheres) + ")";
-    std::printf("| %s | %s | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %d | %s |\n", r.scene.c_str(),
+    std::printf("| %s | %s | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %.2f | %.2f | %d | %s |\n", r.scene.c_str(),
                 tri.c_str(), r.illum.median, r.minimal.median, overhead, r.immediate.median,
-                r.immediate.median / r.illum.median, r.illum.frames, r.check.c_str());
+                r.immediate.median / r.illum.median, r.immediateCull.median,
+                r.immediateCull.median / r.illum.median, r.illum.frames, r.check.c_str());
     allIdentical = allIdentical && r.check == "identical";
+  }
+  std::printf("\nillum's back-face culling of solids (DrawOptions::cullSolids), per pixel:\n\n");
+  std::printf("| scene | illum without culling, median ms | illum, median ms | speed-up | "
+              "mesh draws culled | images |\n");
+  std::printf("|---|---:|---:|---:|---:|---|\n");
+  for (const Row& r : rows) {
+    std::printf("| %s | %.2f | %.2f | %.2f | %d of %d | %s |\n", r.scene.c_str(), r.illumNoCull.median,
+                r.illum.median, r.illumNoCull.median / r.illum.median, r.culled, r.meshDraws,
+                r.checkNoCull.c_str());
   }
   std::printf("\nPer-vertex (Gouraud) shading, the like-for-like opponent of fixed-function immediate mode "
               "(exact spheres tessellated at 32, as immediate mode draws them):\n\n");
@@ -678,10 +712,12 @@ int main(int argc, char** argv) {
                 r.checkTransformOnly.c_str());
     allIdentical = allIdentical && r.checkTransformOnly == "identical";
   }
-  std::printf("\nmin ms (illum / minimal / immediate / illum per-vertex / pass-through per-vertex):");
+  std::printf("\nmin ms (illum / minimal / immediate / immediate culled / illum per-vertex / pass-through "
+              "per-vertex / illum without culling):");
   for (const Row& r : rows)
-    std::printf("  %s %.2f / %.2f / %.2f / %.2f / %.2f", r.scene.c_str(), r.illum.min, r.minimal.min,
-                r.immediate.min, r.illumPerVertex.min, r.minimalPerVertex.min);
+    std::printf("  %s %.2f / %.2f / %.2f / %.2f / %.2f / %.2f / %.2f", r.scene.c_str(), r.illum.min,
+                r.minimal.min, r.immediate.min, r.immediateCull.min, r.illumPerVertex.min,
+                r.minimalPerVertex.min, r.illumNoCull.min);
   std::printf("\ncovered pixels (illum / immediate):");
   for (const Row& r : rows) std::printf("  %s %zu / %zu", r.scene.c_str(), r.coverIllum, r.coverImmediate);
   std::printf("\nreadback check, illum frames vs minimal frames (per pixel and per vertex): %s\n",

@@ -12,6 +12,7 @@
 
 #include "illum/error.h"
 #include "illum/gl/context.h"
+#include "illum/mesh_topology.h"
 #include "illum/overlay.h"
 #include "illum/primitives.h"
 #include "illum/transform.h"
@@ -76,8 +77,16 @@ struct LitProgram {
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ibo = 0;
   GLsizei indexCount = 0;
+  bool solid = false;     // boundsSolid: back faces may be culled from outside
+  glm::vec3 lo{0.0f}, hi{0.0f};  // object-space bounding box
 
-  void upload(const Mesh& m) {
+  void upload(const Mesh& m, bool findSolid) {
+    solid = findSolid && boundsSolid(m);
+    lo = hi = m.positions.empty() ? glm::vec3(0.0f) : m.positions[0];
+    for (const glm::vec3& p : m.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
     Mesh copy;
     const Mesh* src = &m;
     if (m.normals.size() != m.positions.size()) {
@@ -115,6 +124,7 @@ struct GpuMesh {
     if (vbo) glDeleteBuffers(1, &vbo);
     if (ibo) glDeleteBuffers(1, &ibo);
     vao = vbo = ibo = 0;
+    solid = false;
   }
   void draw() const {
     glBindVertexArray(vao);
@@ -128,6 +138,7 @@ struct Renderer::Impl {
   // Meshes per pixel and per vertex are two programs (ILLUM_PER_VERTEX), not one with a
   // uniform branch: on a software rasteriser the unused branch still costs time.
   LitProgram meshPixel, meshVertex, sphereProgram;
+  bool findSolids = true;
   // The mesh program of the current shading mode.
   LitProgram& mesh() { return options.shading == Shading::PerVertex ? meshVertex : meshPixel; }
   GLuint overlayProgram = 0;
@@ -140,6 +151,9 @@ struct Renderer::Impl {
   Overlay sceneOverlay;                   // the scene's own overlays, expanded by setScene
   DrawOptions options;                    // of the frame being drawn
   glm::mat4 clipFromWorld{1.0f};
+  glm::vec3 eye{0.0f}, forward{0.0f, 0.0f, -1.0f};  // the frame's camera
+  float nearPlane = 0.0f;
+  int culled = 0;  // draws of this frame that culled back faces
   const LitProgram* bound = nullptr;      // the program in use
   GLuint overlayVao = 0, overlayVbo = 0;
   std::size_t overlayCapacity = 0;
@@ -185,9 +199,39 @@ struct Renderer::Impl {
       glCullFace(GL_FRONT);
     } else {
       glDisable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
       glFrontFace(GL_CCW);
     }
     bound = &p;
+  }
+
+  // Whether a mesh's back faces can be culled under M this frame: it bounds a solid, and its
+  // whole bounding box lies beyond the near plane, so the eye is outside it and the near
+  // plane does not open it (a ray from the eye then enters the solid at its first hit,
+  // through a front face).
+  bool cullable(const GpuMesh& mesh, const glm::mat4& M) const {
+    if (!mesh.solid || !options.cullSolids || options.wireframe) return false;
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec3 c((k & 1) ? mesh.hi.x : mesh.lo.x, (k & 2) ? mesh.hi.y : mesh.lo.y,
+                        (k & 4) ? mesh.hi.z : mesh.lo.z);
+      if (!(glm::dot(glm::vec3(M * glm::vec4(c, 1.0f)) - eye, forward) > nearPlane)) return false;
+    }
+    return true;
+  }
+
+  // Draws a mesh with the current mesh program, culling its back faces when that cannot
+  // change a pixel; a mirroring M reverses the winding.
+  void drawLit(const GpuMesh& mesh, const glm::mat4& M) {
+    if (cullable(mesh, M)) {
+      ++culled;
+      glEnable(GL_CULL_FACE);
+      glFrontFace(glm::determinant(glm::mat3(M)) < 0.0f ? GL_CW : GL_CCW);
+      mesh.draw();
+      glDisable(GL_CULL_FACE);
+      glFrontFace(GL_CCW);
+    } else {
+      mesh.draw();
+    }
   }
 
   void setObjectUniforms(const LitProgram& p, const Material& m, const glm::mat4& M) {
@@ -206,8 +250,9 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
+Renderer::Renderer(bool findSolids) : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
+  r.findSolids = findSolids;
   r.meshPixel.id = buildProgram("mesh", assembleStage(embedded::mesh_vert, true),
                                 assembleStage(embedded::mesh_frag, true));
   r.meshPixel.locate();
@@ -222,7 +267,7 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
                                   assembleStage(embedded::overlay_frag, false));
   r.overlayClip = glGetUniformLocation(r.overlayProgram, "uClipFromWorld");
   r.overlayPointSize = glGetUniformLocation(r.overlayProgram, "uPointSize");
-  r.cube.upload(makeCube(2.0f, 1));  // [-1,1]^3 bounds the unit sphere
+  r.cube.upload(makeCube(2.0f, 1), false);  // [-1,1]^3 bounds the unit sphere
   glGenVertexArrays(1, &r.overlayVao);
   glGenBuffers(1, &r.overlayVbo);
   glBindVertexArray(r.overlayVao);
@@ -271,7 +316,7 @@ Renderer::MeshHandle Renderer::uploadMesh(const Mesh& mesh) {
     id = static_cast<int>(r.meshes.size());
     r.meshes.emplace_back();
   }
-  r.meshes[static_cast<std::size_t>(id)].upload(mesh);
+  r.meshes[static_cast<std::size_t>(id)].upload(mesh, r.findSolids);
   return MeshHandle{id};
 }
 
@@ -288,6 +333,10 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   r.options = o;
   const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
   r.clipFromWorld = frame.camera.clipFromView(aspect) * frame.camera.viewFromWorld();
+  r.eye = frame.camera.position;
+  r.forward = frame.camera.forward();
+  r.nearPlane = frame.camera.near;
+  r.culled = 0;
   glViewport(0, 0, o.width, o.height);
   glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
   glClearDepth(1.0);
@@ -310,8 +359,10 @@ void Renderer::drawMesh(MeshHandle h, const Material& m, const glm::mat4& worldF
   if (mesh.indexCount == 0) return;
   r.use(r.mesh());
   r.setObjectUniforms(r.mesh(), m, worldFromObject);
-  mesh.draw();
+  r.drawLit(mesh, worldFromObject);
 }
+
+int Renderer::culledDraws() const { return impl_->culled; }
 
 void Renderer::setShading(Shading shading) {
   Impl& r = *impl_;
@@ -323,13 +374,13 @@ void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
   if (r.options.shading == Shading::PerVertex || r.options.wireframe) {
     if (r.gouraudResolution != r.options.sphereResolution) {
       r.gouraudSphere.release();
-      r.gouraudSphere.upload(makeSphere(1.0f, r.options.sphereResolution));
+      r.gouraudSphere.upload(makeSphere(1.0f, r.options.sphereResolution), r.findSolids);
       r.gouraudResolution = r.options.sphereResolution;
     }
     // Gouraud needs vertices, and a wireframe needs edges: a tessellated stand-in.
     r.use(r.mesh());
     r.setObjectUniforms(r.mesh(), m, worldFromObject);
-    r.gouraudSphere.draw();
+    r.drawLit(r.gouraudSphere, worldFromObject);
     return;
   }
   // Per pixel: ray-cast in the fragment shader over the back faces of the bounding box
@@ -447,7 +498,7 @@ Image renderGl(const Scene& scene, const RenderOptions& options, Shading shading
   static std::unique_ptr<Renderer> renderer;
   if (!context) context = createHeadlessContext();
   context->makeCurrent();
-  if (!renderer) renderer = std::make_unique<Renderer>();
+  if (!renderer) renderer = std::make_unique<Renderer>(false);  // one frame: no culling analysis
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (options.width > maxSize || options.height > maxSize)

@@ -195,3 +195,84 @@ TEST(GlErrors, ForcingAMissingPlatformIsAClearError) {
   }
   unsetenv("ILLUM_EGL_PLATFORM");
 }
+
+namespace {
+
+// Draws a scene with a renderer that finds solids, culling or not, and reads it back.
+Image drawWith(gl::Renderer& r, const Scene& s, int w, int h, bool cull, bool wireframe = false,
+               int* culled = nullptr) {
+  gl::Framebuffer fb(w, h);
+  fb.bind();
+  gl::DrawOptions d;
+  d.width = w;
+  d.height = h;
+  d.cullSolids = cull;
+  d.wireframe = wireframe;
+  r.draw(s, d);
+  if (culled) *culled = r.culledDraws();
+  return fb.read();
+}
+
+std::size_t differingPixels(const Image8& a, const Image8& b) {
+  std::size_t n = 0;
+  for (std::size_t p = 0; p < a.rgb.size(); p += 3)
+    n += a.rgb[p] != b.rgb[p] || a.rgb[p + 1] != b.rgb[p + 1] || a.rgb[p + 2] != b.rgb[p + 2];
+  return n;
+}
+
+}  // namespace
+
+TEST(GlCulling, SolidsSeenFromOutsideAreCulledWithTheSamePixels) {
+  gl::renderGl(Scene{}, RenderOptions(1, 1));  // makes the shared headless context current
+  Scene s;
+  const Material red(glm::vec3(0.85f, 0.25f, 0.15f), 0.1f, 0.5f, 0.5f, 0.8f);
+  s.objects.push_back(Object::meshObject(makeTorus(1.5f, 0.6f, 64), red));
+  Object cube = Object::meshObject(makeCube(1.0f, 2), Material(glm::vec3(0.2f, 0.6f, 0.9f), 0.1f, 0.6f, 0.4f, 0.6f));
+  // A mirroring placement reverses the winding on screen: culling must follow it.
+  cube.worldFromObject = glm::mat4(glm::vec4(-1.2f, 0, 0, 0), glm::vec4(0, 0.8f, 0.2f, 0),
+                                   glm::vec4(0, 0, 1.0f, 0), glm::vec4(0.5f, -2.0f, 1.0f, 1));
+  s.objects.push_back(cube);
+  s.objects.push_back(Object::meshObject(makePlane(6.0f, 1), red));  // open: never culled
+  s.objects.back().worldFromObject[3] = glm::vec4(0, 0, -1.5f, 1);
+  gl::Renderer r;
+  r.setScene(s);
+  int culled = -1;
+  const Image8 on = to8bit(drawWith(r, s, 240, 180, true, false, &culled));
+  EXPECT_EQ(culled, 2);  // the torus and the cube
+  const Image8 off = to8bit(drawWith(r, s, 240, 180, false, false, &culled));
+  EXPECT_EQ(culled, 0);
+  // Same pixels; at most a silhouette pixel where a back face won a depth tie.
+  EXPECT_LE(differingPixels(on, off), 3u);
+  EXPECT_GE(fractionWithin(on, to8bit(render(s, RenderOptions(240, 180))), 3), 0.99);
+  drawWith(r, s, 240, 180, true, true, &culled);
+  EXPECT_EQ(culled, 0) << "a wireframe shows the back edges";
+}
+
+TEST(GlCulling, NotFromInsideASolidNorWhereTheNearPlaneOpensIt) {
+  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  Scene s;
+  // A big sphere around the camera: only its inside (back faces) can be seen.
+  s.objects.push_back(Object::meshObject(makeSphere(20.0f, 48), Material(glm::vec3(0.3f, 0.7f, 0.4f), 0.2f, 0.6f, 0.3f, 0.5f)));
+  s.objects.push_back(Object::meshObject(makeTorus(1.5f, 0.6f, 48), Material()));
+  gl::Renderer r;
+  r.setScene(s);
+  int culled = -1;
+  const Image8 inside = to8bit(drawWith(r, s, 160, 120, true, false, &culled));
+  EXPECT_EQ(culled, 1);  // the torus only
+  EXPECT_EQ(differingPixels(inside, to8bit(drawWith(r, s, 160, 120, false))), 0u);
+  EXPECT_GE(fractionWithin(inside, to8bit(render(s, RenderOptions(160, 120))), 3), 0.99);
+  // The near plane cuts into the torus: its inside shows through the cut.
+  s.objects.pop_back();
+  s.objects[0] = Object::meshObject(makeTorus(1.5f, 0.6f, 48), Material());
+  s.camera.near = 7.8f;  // the camera is 8.66 from the centre
+  r.setScene(s);
+  const Image8 cut = to8bit(drawWith(r, s, 160, 120, true, false, &culled));
+  EXPECT_EQ(culled, 0);
+  EXPECT_GE(fractionWithin(cut, to8bit(render(s, RenderOptions(160, 120))), 3), 0.99);
+  // Without finding solids nothing is culled.
+  gl::Renderer plain(false);
+  s.camera.near = 1.0f;
+  plain.setScene(s);
+  drawWith(plain, s, 160, 120, true, false, &culled);
+  EXPECT_EQ(culled, 0);
+}

@@ -36,13 +36,21 @@ struct DrawOptions {
   /// Resolution of the tessellation that stands in for exact spheres in per-vertex mode
   /// (Gouraud needs vertices; default 32, as a typical glutSolidSphere call).
   int sphereResolution = 32;
+  /// Culls the back faces of meshes that bound a solid (illum/mesh_topology.h) while the
+  /// camera and its near plane are outside their bounding box: from there only front faces
+  /// can be seen, so the pixels are the same and fewer triangles are rasterised (default
+  /// on; never in wireframe).
+  bool cullSolids = true;
 };
 
 /// Draws scenes with the current context.
 class Renderer {
  public:
-  /// Compiles the shaders; throws GlError with the driver's log if one fails.
-  Renderer();
+  /// Compiles the shaders; throws GlError with the driver's log if one fails. With
+  /// findSolids (default) each upload checks whether the mesh bounds a solid, so that
+  /// frames can cull its back faces (about 0.15 s per million triangles, repaid within a
+  /// few frames; renderGl, which draws one frame, leaves it off).
+  explicit Renderer(bool findSolids = true);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -74,6 +82,8 @@ class Renderer {
   void setShading(Shading shading);
   /// Ends the frame (restores the state overlays and UI expect).
   void endFrame();
+  /// How many mesh draws of the current or last frame culled their back faces.
+  int culledDraws() const;
   /// Draws unlit overlays with the scene's camera (after draw()).
   void drawOverlay(const Scene& scene, const Overlay& overlay, const DrawOptions& options);
 
