@@ -550,6 +550,9 @@ Options parse(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   const Options opt = parse(argc, argv);
+  // As the viewer and the program API do: without it, whether llvmpipe's per-frame memory is
+  // faulted in again each frame depends on what the process freed before (2x on mesh1m).
+  illum::gl::keepFrameMemory();
   std::vector<BenchScene> scenes;
   for (const std::string& n : opt.scenes) scenes.push_back(makeBenchScene(n));
   std::vector<Row> rows(scenes.size());

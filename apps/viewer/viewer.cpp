@@ -249,6 +249,7 @@ int run(const ViewerOptions& o) {
   try {
     const int winW = o.width + (o.panels ? kPanelWidth : 0), winH = o.height;
     gl::Window window("illum view - " + s.sceneName, winW, winH);
+    gl::keepFrameMemory();
     if (o.frames > 0) glfwSwapInterval(0);
     gl::Renderer renderer;
     gl::Framebuffer fb(o.width, o.height);

@@ -666,6 +666,7 @@ int g3x_MainStart(void) {
     else if (*m && std::strcmp(m, "opengl") != 0)
       illum::g3x::warn(std::string("G3X_MODEL must be \"course\" or \"opengl\", got \"") + m + "\"; opengl used");
   }
+  illum::gl::keepFrameMemory();  // frame after frame on llvmpipe (illum/gl/context.h)
   const char* snap = std::getenv("G3X_SNAPSHOT");
   if (snap && *snap) return illum::g3x::runHeadless(snap);
   return illum::g3x::runWindow();

@@ -138,6 +138,7 @@ int Program::run() {
 int Program::runHeadless(const std::string& out, int frames) {
   try {
     auto context = gl::createHeadlessContext();
+    if (frames > 1) gl::keepFrameMemory();
     renderer_ = std::make_unique<gl::Renderer>();
     gl::Framebuffer fb(width_, height_);
     fb.bind();
@@ -195,6 +196,7 @@ void printHelp(const WindowState& s) {
 int Program::runWindow() {
   try {
     gl::Window window(name_, width_, height_);
+    gl::keepFrameMemory();
     renderer_ = std::make_unique<gl::Renderer>();
     gl::Framebuffer fb(width_, height_);
     WindowState s{this, &frame_, &options_, Orbit::of(frame_.camera)};

@@ -37,4 +37,12 @@ enum class Profile {
 /// =surfaceless forces one. Throws GlError saying what is missing.
 std::unique_ptr<Context> createHeadlessContext(Profile profile = Profile::Core);
 
+/// For programs that draw frame after frame (the viewer, the program API, libg3x, the
+/// benchmarks): keeps the memory freed at the end of a frame in the process (glibc's trim
+/// threshold raised to 512 MiB) instead of handing it back to the system. A software
+/// rasteriser (llvmpipe) allocates and frees its per-frame memory every frame, and faulting
+/// it in again doubled the frame time of a million-triangle mesh on this project's machine
+/// (docs/performance.md). Process-wide; nothing happens outside glibc.
+void keepFrameMemory();
+
 }  // namespace illum::gl
