@@ -479,6 +479,7 @@ struct Row {
   Stats illum, minimal, illumPerVertex, minimalPerVertex, minimalTransformOnly, immediate;
   Stats illumNoCull, immediateCull;
   int culled = 0, meshDraws = 0;  // illum's draws that culled back faces, of its mesh draws
+  double uploadPlain = 0, uploadSolids = 0;  // setScene ms without and with finding solids
   std::string check, checkPerVertex, checkTransformOnly, checkNoCull;
   std::size_t coverIllum = 0, coverImmediate = 0;
 };
@@ -578,7 +579,18 @@ int main(int argc, char** argv) {
       for (const Object& o : b.scene.objects) row.spheres += o.kind == Object::Kind::Sphere;
       core->makeCurrent();
       auto renderer = std::make_unique<illum::gl::Renderer>();
-      renderer->setScene(b.scene);
+      {  // the upload, with and without finding solids (boundsSolid), once each
+        illum::gl::Renderer plain(false);
+        auto t0 = Clock::now();
+        plain.setScene(b.scene);
+        glFinish();
+        auto t1 = Clock::now();
+        renderer->setScene(b.scene);
+        glFinish();
+        auto t2 = Clock::now();
+        row.uploadPlain = std::chrono::duration<double, std::milli>(t1 - t0).count();
+        row.uploadSolids = std::chrono::duration<double, std::milli>(t2 - t1).count();
+      }
       auto minimal = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height);
       auto minimalPv = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerVertexPassThrough);
       auto minimalTf = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerPixelTransformOnly);
@@ -686,12 +698,12 @@ int main(int argc, char** argv) {
   }
   std::printf("\nillum's back-face culling of solids (DrawOptions::cullSolids), per pixel:\n\n");
   std::printf("| scene | illum without culling, median ms | illum, median ms | speed-up | "
-              "mesh draws culled | images |\n");
-  std::printf("|---|---:|---:|---:|---:|---|\n");
+              "mesh draws culled | images | upload (setScene) ms, without / with finding solids |\n");
+  std::printf("|---|---:|---:|---:|---:|---|---:|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %.2f | %.2f | %.2f | %d of %d | %s |\n", r.scene.c_str(), r.illumNoCull.median,
-                r.illum.median, r.illumNoCull.median / r.illum.median, r.culled, r.meshDraws,
-                r.checkNoCull.c_str());
+    std::printf("| %s | %.2f | %.2f | %.2f | %d of %d | %s | %.1f / %.1f |\n", r.scene.c_str(),
+                r.illumNoCull.median, r.illum.median, r.illumNoCull.median / r.illum.median, r.culled,
+                r.meshDraws, r.checkNoCull.c_str(), r.uploadPlain, r.uploadSolids);
   }
   std::printf("\nPer-vertex (Gouraud) shading, the like-for-like opponent of fixed-function immediate mode "
               "(exact spheres tessellated at 32, as immediate mode draws them):\n\n");

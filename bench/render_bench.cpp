@@ -5,6 +5,8 @@
 //   BM_BvhBuild/mesh1m    illum::render on a 1x1 image: Embree scene + BVH build, one ray
 //   BM_Render/<scene>     illum::render at 1920x1080 (BVH build included, as the CLI does),
 //                         Mrays/s = 1920·1080 primary rays per wall-clock second
+//   BM_BoundsSolid/mesh1m boundsSolid, what the OpenGL renderer checks at each upload to cull
+//                         the back faces of solids
 //
 // All timings are wall clock (UseRealTime): the renderer runs on all cores through TBB.
 
@@ -13,6 +15,7 @@
 #include <map>
 #include <string>
 
+#include "illum/mesh_topology.h"
 #include "illum/render.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
@@ -78,6 +81,18 @@ void BM_Render(benchmark::State& state, const std::string& name) {
       benchmark::Counter::kIsRate);
 }
 
+void BM_BoundsSolid(benchmark::State& state, const std::string& name) {
+  const illum::Scene& s = scene(name);
+  bool solid = false;
+  for (auto _ : state)
+    for (const illum::Object& o : s.objects)
+      if (o.kind == illum::Object::Kind::Mesh) benchmark::DoNotOptimize(solid = illum::boundsSolid(o.mesh));
+  if (!solid) state.SkipWithError("the bench mesh should bound a solid");
+  state.counters["Mtri/s"] = benchmark::Counter(
+      static_cast<double>(triangles(s)) * 1e-6 * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_LoadScene, mesh1m, std::string("mesh1m"))
@@ -87,6 +102,9 @@ BENCHMARK_CAPTURE(BM_BvhBuild, mesh1m, std::string("mesh1m"))
 BENCHMARK_CAPTURE(BM_Render, shine, std::string("shine"))
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, mesh1m, std::string("mesh1m"))
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_CAPTURE(BM_BoundsSolid, mesh1m, std::string("mesh1m"))
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

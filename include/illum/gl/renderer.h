@@ -48,7 +48,7 @@ class Renderer {
  public:
   /// Compiles the shaders; throws GlError with the driver's log if one fails. With
   /// findSolids (default) each upload checks whether the mesh bounds a solid, so that
-  /// frames can cull its back faces (about 0.15 s per million triangles, repaid within a
+  /// frames can cull its back faces (about 0.07 s per million triangles, repaid within a
   /// few frames; renderGl, which draws one frame, leaves it off).
   explicit Renderer(bool findSolids = true);
   ~Renderer();
