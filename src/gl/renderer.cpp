@@ -197,7 +197,11 @@ struct Renderer::Impl {
     if (&p == &sphereProgram) {
       glEnable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
+      // The proxy's back faces may lie beyond the far plane where the sphere does not: the
+      // fragment shader clips by the true depth, so GL must not clip the proxy.
+      glEnable(GL_DEPTH_CLAMP);
     } else {
+      glDisable(GL_DEPTH_CLAMP);
       glDisable(GL_CULL_FACE);
       glCullFace(GL_BACK);
       glFrontFace(GL_CCW);
@@ -350,6 +354,7 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   r.setFrameUniforms(r.meshPixel, frame, o, r.clipFromWorld);  // leaves it bound
   r.bound = &r.meshPixel;
   glDisable(GL_CULL_FACE);  // two-sided meshes: the side facing the viewer is lit (SPEC §7)
+  glDisable(GL_DEPTH_CLAMP);
 }
 
 void Renderer::drawMesh(MeshHandle h, const Material& m, const glm::mat4& worldFromObject) {

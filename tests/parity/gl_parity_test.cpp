@@ -276,3 +276,26 @@ TEST(GlCulling, NotFromInsideASolidNorWhereTheNearPlaneOpensIt) {
   drawWith(plain, s, 160, 120, true, false, &culled);
   EXPECT_EQ(culled, 0);
 }
+
+TEST(GlParity, SpheresCutByTheFarPlane) {
+  // The far plane cuts through the sphere: the CPU renderer keeps the hits nearer than it,
+  // and so must the impostor, whose proxy's back faces lie beyond the far plane.
+  Scene s;
+  s.objects.push_back(Object::sphere(glm::vec3(0.0f), 1.0f, Material()));
+  s.camera.far = 8.2f;  // the sphere spans 7.66 to 9.66 along the view axis
+  expectGlMatchesCpu(s, 160, 120);
+  s.camera.far = 100.0f;
+  s.objects[0] = Object::sphere(glm::vec3(-50.0f, -50.0f, -50.0f), 3.0f, Material());  // at 95.3
+  s.camera.fovy = 10.0f;
+  expectGlMatchesCpu(s, 160, 120);
+  // The eye inside the proxy but outside the sphere, and inside the sphere: the proxy's
+  // back faces then also pass behind the eye (no near clipping with depth clamp).
+  s.objects[0] = Object::sphere(glm::vec3(0.0f), 1.0f, Material(glm::vec3(0.3f, 0.6f, 0.9f), 0.1f, 0.6f, 0.5f, 0.7f));
+  s.camera.fovy = 60.0f;
+  s.camera.near = 0.05f;
+  s.camera.position = glm::vec3(0.75f, 0.7f, 0.6f);  // 1.19 from the centre
+  expectGlMatchesCpu(s, 160, 120);
+  s.camera.position = glm::vec3(0.3f, 0.2f, 0.25f);
+  s.camera.target = glm::vec3(-1.0f, 0.3f, 0.0f);
+  expectGlMatchesCpu(s, 160, 120);
+}
