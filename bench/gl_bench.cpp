@@ -296,7 +296,7 @@ class MinimalGl {
         s.camera.clipFromView(static_cast<float>(w) / static_cast<float>(h)) * s.camera.viewFromWorld();
     setFrameUniforms(meshProgram_, s, clipFromWorld, pv);
     setFrameUniforms(sphereProgram_, s, clipFromWorld, false);
-    cube_.upload(makeCube(2.0f, 1));
+    proxy_.upload(illum::gl::sphereProxy());  // the renderer's impostor proxy
     for (const Object& o : s.objects) {
       if (o.kind == Object::Kind::Mesh || pv) {
         if (o.kind == Object::Kind::Mesh) {
@@ -350,10 +350,10 @@ class MinimalGl {
       glUseProgram(sphereProgram_);
       glEnable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
-      glBindVertexArray(cube_.vao);
+      glBindVertexArray(proxy_.vao);
       for (const ObjectUniforms& u : sphereUniforms_) {
         if (sphereUniforms_.size() > 1) u.set();
-        glDrawElements(GL_TRIANGLES, cube_.count, GL_UNSIGNED_INT, nullptr);
+        glDrawElements(GL_TRIANGLES, proxy_.count, GL_UNSIGNED_INT, nullptr);
       }
       glDisable(GL_CULL_FACE);
     }
@@ -363,7 +363,7 @@ class MinimalGl {
   int width_, height_;
   glm::vec3 bg_;
   GLuint meshProgram_ = 0, sphereProgram_ = 0;
-  MinimalMesh cube_;
+  MinimalMesh proxy_;
   std::unique_ptr<MinimalMesh> sphere_;
   std::vector<std::unique_ptr<MinimalMesh>> meshes_;  // nullptr: a tessellated sphere
   std::vector<ObjectUniforms> meshUniforms_, sphereUniforms_;
@@ -688,8 +688,8 @@ int main(int argc, char** argv) {
     const double overhead = 100.0 * (r.illum.median - r.minimal.median) / r.minimal.median;
     std::string tri = std::to_string(r.triangles);
     if (r.spheres)
-      tri = std::to_string(r.spheres) + " exact spheres (illum, minimal: " + std::to_string(12 * r.spheres) +
-            " impostor-box triangles; immediate: " + std::to_string(r.sphereTriangles * r.spheres) + ")";
+      tri = std::to_string(r.spheres) + " exact spheres (illum, minimal: " + std::to_string(illum::gl::sphereProxy().triangleCount() * r.spheres) +
+            " impostor-proxy triangles; immediate: " + std::to_string(r.sphereTriangles * r.spheres) + ")";
     std::printf("| %s | %s | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %.2f | %.2f | %d | %s |\n", r.scene.c_str(),
                 tri.c_str(), r.illum.median, r.minimal.median, overhead, r.immediate.median,
                 r.immediate.median / r.illum.median, r.immediateCull.median,

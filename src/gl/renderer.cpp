@@ -6,6 +6,7 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <array>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
@@ -134,6 +135,22 @@ struct GpuMesh {
 
 }  // namespace
 
+Mesh sphereProxy() {
+  // A UV sphere's vertices lie on the unit sphere and it is convex; its faces' planes pass
+  // inside the sphere, at least at distance d from the centre. Scaled by 1/d (and a hair
+  // more) every face plane clears the sphere, so the polyhedron contains it.
+  Mesh m = makeSphere(1.0f, 16);
+  float d = 1.0f;
+  for (const glm::uvec3& t : m.triangles) {
+    const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    if (glm::length(n) < 1e-6f) continue;  // the poles' degenerate triangles
+    d = std::min(d, glm::dot(glm::normalize(n), a));
+  }
+  for (glm::vec3& p : m.positions) p *= 1.001f / d;
+  return m;
+}
+
 struct Renderer::Impl {
   // Meshes per pixel and per vertex are two programs (ILLUM_PER_VERTEX), not one with a
   // uniform branch: on a software rasteriser the unused branch still costs time.
@@ -143,7 +160,7 @@ struct Renderer::Impl {
   LitProgram& mesh() { return options.shading == Shading::PerVertex ? meshVertex : meshPixel; }
   GLuint overlayProgram = 0;
   GLint overlayClip = -1, overlayPointSize = -1;
-  GpuMesh cube;          // impostor proxy of exact spheres
+  GpuMesh proxy;         // impostor proxy of exact spheres (sphereProxy)
   GpuMesh gouraudSphere; // stands in for exact spheres in per-vertex mode
   int gouraudResolution = 0;
   std::vector<GpuMesh> meshes;            // uploaded meshes, indexed by MeshHandle::id
@@ -271,7 +288,7 @@ Renderer::Renderer(bool findSolids) : impl_(std::make_unique<Impl>()) {
                                   assembleStage(embedded::overlay_frag, false));
   r.overlayClip = glGetUniformLocation(r.overlayProgram, "uClipFromWorld");
   r.overlayPointSize = glGetUniformLocation(r.overlayProgram, "uPointSize");
-  r.cube.upload(makeCube(2.0f, 1), false);  // [-1,1]^3 bounds the unit sphere
+  r.proxy.upload(sphereProxy(), false);
   glGenVertexArrays(1, &r.overlayVao);
   glGenBuffers(1, &r.overlayVbo);
   glBindVertexArray(r.overlayVao);
@@ -287,7 +304,7 @@ Renderer::Renderer(bool findSolids) : impl_(std::make_unique<Impl>()) {
 Renderer::~Renderer() {
   Impl& r = *impl_;
   for (GpuMesh& m : r.meshes) m.release();
-  r.cube.release();
+  r.proxy.release();
   r.gouraudSphere.release();
   glDeleteBuffers(1, &r.overlayVbo);
   glDeleteVertexArrays(1, &r.overlayVao);
@@ -394,7 +411,7 @@ void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
   r.setObjectUniforms(r.sphereProgram, m, worldFromObject);
   // A mirroring transform reverses the proxy's winding.
   glFrontFace(glm::determinant(glm::mat3(worldFromObject)) < 0.0f ? GL_CW : GL_CCW);
-  r.cube.draw();
+  r.proxy.draw();
 }
 
 void Renderer::endFrame() {

@@ -11,6 +11,7 @@
 #include "gl/shader.h"
 #include "illum/gl/context.h"
 #include "illum/gl/renderer.h"
+#include "illum/mesh_topology.h"
 #include "illum/primitives.h"
 #include "illum/render.h"
 #include "illum/scene_file.h"
@@ -298,4 +299,23 @@ TEST(GlParity, SpheresCutByTheFarPlane) {
   s.camera.position = glm::vec3(0.3f, 0.2f, 0.25f);
   s.camera.target = glm::vec3(-1.0f, 0.3f, 0.0f);
   expectGlMatchesCpu(s, 160, 120);
+}
+
+TEST(GlParity, SphereProxyIsConvexAndContainsTheUnitSphere) {
+  const Mesh m = gl::sphereProxy();
+  EXPECT_TRUE(boundsSolid(m));
+  int faces = 0;
+  for (const glm::uvec3& t : m.triangles) {
+    const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    if (glm::length(n) < 1e-6f) continue;
+    ++faces;
+    const glm::vec3 u = glm::normalize(n);
+    const float d = glm::dot(u, a);
+    EXPECT_GE(d, 1.0f) << "a face plane cuts the unit sphere";
+    for (const glm::vec3& p : m.positions) ASSERT_LE(glm::dot(u, p), d + 1e-5f) << "not convex";
+  }
+  EXPECT_GT(faces, 100);
+  // Tighter than the cube [-1,1]^3 (corners at 1.73): every corner within 5 % of the sphere.
+  for (const glm::vec3& p : m.positions) EXPECT_LT(glm::length(p), 1.05f);
 }

@@ -43,6 +43,12 @@ struct DrawOptions {
   bool cullSolids = true;
 };
 
+/// The convex polyhedron around the unit sphere whose back faces the renderer draws for an
+/// exact sphere (mapped by the sphere's transform): the fragment shader ray-casts the sphere
+/// on the pixels it covers. Tighter than a cube (2.2 times the sphere's projected area), so
+/// fewer fragments are evaluated for nothing.
+Mesh sphereProxy();
+
 /// Draws scenes with the current context.
 class Renderer {
  public:

@@ -1,5 +1,6 @@
 // Exact spheres (ellipsoids under a transform) as ray-cast impostors: the back faces of the
-// unit cube's image under uWorldFromObject cover the silhouette, even with the eye inside.
+// proxy polyhedron around the unit sphere (sphereProxy), mapped by uWorldFromObject, cover
+// the silhouette, even with the eye inside.
 layout(location = 0) in vec3 aPosition;
 uniform mat4 uClipFromWorld;
 uniform mat4 uWorldFromObject;
