@@ -4,7 +4,8 @@
 //     (what illum's own code costs per frame), and
 //   - immediate mode as libg3x programs draw: a compatibility context, fixed-function
 //     lighting (GL_LIGHT0 at (5,5,5), g3x_Material's glMaterial values), every triangle sent
-//     with glNormal3f/glVertex3f between glBegin(GL_TRIANGLES) and glEnd every frame.
+//     from double arrays with glNormal3dv/glVertex3dv between one glBegin(GL_TRIANGLES) and
+//     glEnd every frame (as the course's sphere.c draws), with and without back-face culling.
 // Each frame ends with glFinish(). Prints a Markdown table (docs/performance.md).
 //
 //   gl_bench [--width W] [--height H] [--budget SECONDS] [--max-frames N] [--min-frames N]
@@ -375,11 +376,12 @@ class ImmediateGl {
  public:
   // cull: back faces culled (GL_CULL_FACE, GL_BACK), as libg3x 6e's demos leave the state.
   ImmediateGl(const Scene& s, int w, int h, bool cull) : scene_(s), width_(w), height_(h), cull_(cull) {
-    sphere_ = makeSphere(1.0f, 32);  // glutSolidSphere(1, 32, 16)
+    sphere_ = DoubleMesh(makeSphere(1.0f, 32));  // glutSolidSphere(1, 32, 16)
     for (const Object& o : s.objects)
       if (o.kind == Object::Kind::Mesh) {
-        meshes_.push_back(o.mesh);
-        meshes_.back().computeNormalsIfMissing();
+        Mesh m = o.mesh;
+        m.computeNormalsIfMissing();
+        meshes_.emplace_back(m);
       }
     const float aspect = static_cast<float>(w) / static_cast<float>(h);
     projection_ = s.camera.clipFromView(aspect);  // gluPerspective(40, aspect, 1, 100)
@@ -451,14 +453,24 @@ class ImmediateGl {
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, s);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, g.shininess);
   }
-  static void triangles(const Mesh& m) {
+  // A mesh as course programs hold one: G3Xpoint / G3Xvector arrays of doubles.
+  struct DoubleMesh {
+    std::vector<glm::dvec3> positions, normals;
+    std::vector<glm::uvec3> triangles;
+    DoubleMesh() = default;
+    explicit DoubleMesh(const Mesh& m)
+        : positions(m.positions.begin(), m.positions.end()),
+          normals(m.normals.begin(), m.normals.end()),
+          triangles(m.triangles) {}
+  };
+  // One glBegin(GL_TRIANGLES) for the whole mesh and g3x_Normal3dv + g3x_Vertex3dv per
+  // corner, as the course's sphere.c, cone.c and cylinder.c draw.
+  static void triangles(const DoubleMesh& m) {
     glBegin(GL_TRIANGLES);
     for (const glm::uvec3& t : m.triangles)
       for (int k = 0; k < 3; ++k) {
-        const glm::vec3& n = m.normals[t[k]];
-        const glm::vec3& p = m.positions[t[k]];
-        glNormal3f(n.x, n.y, n.z);
-        glVertex3f(p.x, p.y, p.z);
+        glNormal3dv(glm::value_ptr(m.normals[t[k]]));
+        glVertex3dv(glm::value_ptr(m.positions[t[k]]));
       }
     glEnd();
   }
@@ -466,8 +478,8 @@ class ImmediateGl {
   const Scene& scene_;
   int width_, height_;
   bool cull_;
-  Mesh sphere_;
-  std::vector<Mesh> meshes_;
+  DoubleMesh sphere_;
+  std::vector<DoubleMesh> meshes_;
   glm::mat4 projection_, view_;
 };
 
