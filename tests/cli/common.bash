@@ -12,12 +12,13 @@ g3x_flags() {
 
 # start_xvfb FIRST LAST GEOMETRY: a private X server on the first free display in FIRST..LAST
 # (each script has its own range), stopped when the script exits; returns once it answers (up
-# to 20 s: a loaded machine starts it slowly). Sets disp.
+# to 60 s: a loaded machine, or the sanitizer build beside it, starts it slowly). Sets disp.
 start_xvfb() {
   local n
   for n in $(seq "$1" "$2"); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] || { disp=$n; break; }; done
   Xvfb :$disp -screen 0 "$3" -nolisten tcp >/dev/null 2>&1 &
   _xvfb_pid=$!
   trap 'kill $_xvfb_pid 2>/dev/null; wait $_xvfb_pid 2>/dev/null' EXIT  # gone before the next test picks a display
-  for n in $(seq 200); do xdpyinfo -display :$disp >/dev/null 2>&1 && break; sleep 0.1; done
+  for n in $(seq 600); do xdpyinfo -display :$disp >/dev/null 2>&1 && return 0; sleep 0.1; done
+  echo "note: Xvfb :$disp did not answer within 60 s" >&2
 }

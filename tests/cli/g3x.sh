@@ -207,7 +207,7 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   DISPLAY=:$disp ./interactive >state.txt 2>win.log &
   prog=$!
   wid=""
-  for i in $(seq 100); do wid=$(DISPLAY=:$disp xdotool search --name "^interactive$" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
+  for i in $(seq 300); do wid=$(DISPLAY=:$disp xdotool search --name "^interactive$" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
   if [ -z "$wid" ]; then echo "FAIL: the g3x window did not appear"; cat win.log; fail=1; kill $prog 2>/dev/null; else
     sleep 0.5
     export DISPLAY=:$disp
