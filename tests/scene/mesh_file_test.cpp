@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "illum/error.h"
+#include "illum/mesh_topology.h"
+#include "illum/primitives.h"
 
 namespace illum {
 namespace {
@@ -243,4 +245,35 @@ TEST(MeshFile, AssimpTestModels) {
 }
 
 }  // namespace
+}  // namespace illum
+
+namespace illum {
+
+TEST(MeshFile, ClosedMeshesFromFilesBoundSolids) {
+  // An STL file stores each triangle's corners apart: every edge is a seam, paired by
+  // position. A sphere written as STL, and the same with one facet missing.
+  const Mesh sphere = makeSphere(1.0f, 24);
+  auto stl = [&](std::size_t skip) {
+    std::string s = "solid s\n";
+    for (std::size_t t = 0; t < sphere.triangles.size(); ++t) {
+      if (t == skip) continue;
+      const glm::uvec3 v = sphere.triangles[t];
+      const glm::vec3 a = sphere.positions[v.x], b = sphere.positions[v.y], c = sphere.positions[v.z];
+      if (glm::length(glm::cross(b - a, c - a)) < 1e-9f) continue;  // the poles' degenerate ones
+      s += "facet normal 0 0 0\nouter loop\n";
+      for (const glm::vec3& p : {a, b, c})
+        s += "vertex " + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+      s += "endloop\nendfacet\n";
+    }
+    return s + "endsolid s\n";
+  };
+  EXPECT_TRUE(boundsSolid(loadMesh(writeFile("sphere.stl", stl(~std::size_t(0))))));
+  EXPECT_FALSE(boundsSolid(loadMesh(writeFile("holed.stl", stl(100)))));
+  // An OBJ cube with shared corners (and per-face normals: assimp may split them).
+  const std::string cube =
+      "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  EXPECT_TRUE(boundsSolid(loadMesh(writeFile("cube.obj", cube))));
+}
+
 }  // namespace illum
