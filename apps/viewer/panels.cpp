@@ -14,6 +14,10 @@ void vec3Text(const char* label, glm::vec3 v) { ImGui::Text("%s (%.3f, %.3f, %.3
 
 void scenePanel(ViewState& s) {
   ImGui::Text("%s", s.scenePath.c_str());
+  ImGui::TextDisabled("%.1f ms a frame (%.0f fps)", s.frameMs, s.frameMs > 0 ? 1000.0f / s.frameMs : 0.0f);
+  ImGui::TextDisabled("%zu triangles in %d meshes, %d drawn as solids", s.triangles, s.meshes, s.culledMeshes);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("closed meshes seen from outside: their back faces are culled (same pixels)");
   if (!s.loadError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "reload failed: %s", s.loadError.c_str());
   if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
   int model = static_cast<int>(s.draw.model.value_or(s.scene.model));

@@ -51,6 +51,12 @@ struct ViewState {
   int viewWidth = 800, viewHeight = 600;
   std::string status;  ///< last message (snapshot written, ...)
 
+  // Shown in the scene panel: the frame time (smoothed), the meshes' size, and how many mesh
+  // draws culled their back faces (solids seen from outside).
+  float frameMs = 0;
+  std::size_t triangles = 0;
+  int meshes = 0, culledMeshes = 0;
+
   /// Applies (theta, phi, dist) to the scene camera.
   void applyCamera();
   /// Reads the camera's spherical coordinates from the scene camera.

@@ -284,8 +284,16 @@ int run(const ViewerOptions& o) {
         const float a = s.lightSpin * dt, c = std::cos(a), sn = std::sin(a);
         p = glm::vec3(c * p.x - sn * p.y, sn * p.x + c * p.y, p.z);
       }
+      s.frameMs = s.frameMs > 0 ? 0.9f * s.frameMs + 0.1f * 1000.0f * dt : 1000.0f * dt;
       if (s.geometryChanged) {
         renderer.setScene(s.scene);
+        s.triangles = 0;
+        s.meshes = 0;
+        for (const Object& obj : s.scene.objects)
+          if (obj.kind == Object::Kind::Mesh) {
+            s.triangles += obj.mesh.triangleCount();
+            ++s.meshes;
+          }
         s.picker.reset();
         s.probe.active = false;
         s.geometryChanged = false;
@@ -296,6 +304,7 @@ int run(const ViewerOptions& o) {
       }
       fb.bind();
       renderer.draw(s.scene, s.draw);
+      s.culledMeshes = renderer.culledDraws();
       buildOverlay(s, overlay);
       renderer.drawOverlay(s.scene, overlay, s.draw);
       if (gPending.png) snapshot(s, fb, "png");
