@@ -287,12 +287,15 @@ class MinimalGl {
     using namespace illum::gl;
     const bool pv = mode == MinimalMode::PerVertexPassThrough;
     const bool tf = mode == MinimalMode::PerPixelTransformOnly;
-    // The renderer's per-vertex program is the same source built with ILLUM_PER_VERTEX.
-    const char* defines = pv ? "#define ILLUM_PER_VERTEX 1\n" : "";
+    // The renderer's programs: the same sources built for the scene's model
+    // (ILLUM_FIXED_MODEL) and, per vertex, with ILLUM_PER_VERTEX.
+    const std::string fixed = "#define ILLUM_FIXED_MODEL " + std::to_string(static_cast<int>(s.model)) + "\n";
+    const std::string defs = fixed + (pv ? "#define ILLUM_PER_VERTEX 1\n" : "");
+    const char* defines = defs.c_str();
     meshProgram_ = buildProgram("mesh", assembleStage(tf ? kTransformOnlyVert : embedded::mesh_vert, true, defines),
                                 assembleStage(pv ? kPassThroughFrag : embedded::mesh_frag, true, defines));
-    sphereProgram_ = buildProgram("sphere", assembleStage(embedded::sphere_vert, true),
-                                  assembleStage(embedded::sphere_frag, true));
+    sphereProgram_ = buildProgram("sphere", assembleStage(embedded::sphere_vert, true, fixed.c_str()),
+                                  assembleStage(embedded::sphere_frag, true, fixed.c_str()));
     const glm::mat4 clipFromWorld =
         s.camera.clipFromView(static_cast<float>(w) / static_cast<float>(h)) * s.camera.viewFromWorld();
     setFrameUniforms(meshProgram_, s, clipFromWorld, pv);

@@ -42,6 +42,7 @@ constexpr int kMaxLights = 16;  // ILLUM_MAX_LIGHTS in lighting.glsl
 // Uniform locations of a lit program, looked up once.
 struct LitProgram {
   GLuint id = 0;
+  bool sphere = false;  // the impostor program (culls front faces)
   GLint clipFromWorld, worldFromObject, normalFromObject, objectFromWorld, forward,
       nearPlane, farPlane;
   GLint eye, model, components, sceneAmbient, infiniteViewer, numLights, lightPos, lightAmbient,
@@ -153,11 +154,39 @@ Mesh sphereProxy() {
 
 struct Renderer::Impl {
   // Meshes per pixel and per vertex are two programs (ILLUM_PER_VERTEX), not one with a
-  // uniform branch: on a software rasteriser the unused branch still costs time.
-  LitProgram meshPixel, meshVertex, sphereProgram;
+  // uniform branch, and each model has its own three programs (ILLUM_FIXED_MODEL, built the
+  // first time the model is drawn): on a software rasteriser the branches not taken still
+  // cost time (a fifth of the shine figure's frame for the model's).
+  struct ModelPrograms {
+    LitProgram meshPixel, meshVertex, sphere;
+  };
+  std::array<ModelPrograms, 4> programs{};  // by Model
+  Model model = Model::Course;              // of the frame being drawn
   bool findSolids = true;
+  // The frame model's programs, built if needed.
+  ModelPrograms& current() {
+    ModelPrograms& m = programs[static_cast<std::size_t>(model)];
+    if (m.meshPixel.id == 0) build(m, model);
+    return m;
+  }
   // The mesh program of the current shading mode.
-  LitProgram& mesh() { return options.shading == Shading::PerVertex ? meshVertex : meshPixel; }
+  LitProgram& mesh() { return options.shading == Shading::PerVertex ? current().meshVertex : current().meshPixel; }
+
+  static void build(ModelPrograms& m, Model model) {
+    const std::string fixed = "#define ILLUM_FIXED_MODEL " + std::to_string(static_cast<int>(model)) + "\n";
+    const std::string perVertex = fixed + "#define ILLUM_PER_VERTEX 1\n";
+    const std::string name = std::string(" (") + modelName(model) + ")";
+    m.meshPixel.id = buildProgram("mesh" + name, assembleStage(embedded::mesh_vert, true, fixed.c_str()),
+                                  assembleStage(embedded::mesh_frag, true, fixed.c_str()));
+    m.meshPixel.locate();
+    m.meshVertex.id = buildProgram("mesh per vertex" + name, assembleStage(embedded::mesh_vert, true, perVertex.c_str()),
+                                   assembleStage(embedded::mesh_frag, true, perVertex.c_str()));
+    m.meshVertex.locate();
+    m.sphere.id = buildProgram("sphere" + name, assembleStage(embedded::sphere_vert, true, fixed.c_str()),
+                               assembleStage(embedded::sphere_frag, true, fixed.c_str()));
+    m.sphere.locate();
+    m.sphere.sphere = true;
+  }
   GLuint overlayProgram = 0;
   GLint overlayClip = -1, overlayPointSize = -1;
   GpuMesh proxy;         // impostor proxy of exact spheres (sphereProxy)
@@ -211,7 +240,7 @@ struct Renderer::Impl {
   void use(const LitProgram& p) {
     if (bound == &p) return;
     glUseProgram(p.id);
-    if (&p == &sphereProgram) {
+    if (p.sphere) {
       glEnable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
       // The proxy's back faces may lie beyond the far plane where the sphere does not: the
@@ -274,16 +303,7 @@ struct Renderer::Impl {
 Renderer::Renderer(bool findSolids) : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
   r.findSolids = findSolids;
-  r.meshPixel.id = buildProgram("mesh", assembleStage(embedded::mesh_vert, true),
-                                assembleStage(embedded::mesh_frag, true));
-  r.meshPixel.locate();
-  const char* perVertex = "#define ILLUM_PER_VERTEX 1\n";
-  r.meshVertex.id = buildProgram("mesh (per vertex)", assembleStage(embedded::mesh_vert, true, perVertex),
-                                 assembleStage(embedded::mesh_frag, true, perVertex));
-  r.meshVertex.locate();
-  r.sphereProgram.id = buildProgram("sphere", assembleStage(embedded::sphere_vert, true),
-                                    assembleStage(embedded::sphere_frag, true));
-  r.sphereProgram.locate();
+  r.current();  // the default model's programs: a broken shader shows here
   r.overlayProgram = buildProgram("overlay", assembleStage(embedded::overlay_vert, false),
                                   assembleStage(embedded::overlay_frag, false));
   r.overlayClip = glGetUniformLocation(r.overlayProgram, "uClipFromWorld");
@@ -308,9 +328,9 @@ Renderer::~Renderer() {
   r.gouraudSphere.release();
   glDeleteBuffers(1, &r.overlayVbo);
   glDeleteVertexArrays(1, &r.overlayVao);
-  glDeleteProgram(r.meshPixel.id);
-  glDeleteProgram(r.meshVertex.id);
-  glDeleteProgram(r.sphereProgram.id);
+  for (const Impl::ModelPrograms& m : r.programs)
+    for (GLuint id : {m.meshPixel.id, m.meshVertex.id, m.sphere.id})
+      if (id) glDeleteProgram(id);
   glDeleteProgram(r.overlayProgram);
 }
 
@@ -366,10 +386,12 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   glPolygonMode(GL_FRONT_AND_BACK, o.wireframe ? GL_LINE : GL_FILL);
-  r.setFrameUniforms(r.sphereProgram, frame, o, r.clipFromWorld);
-  r.setFrameUniforms(r.meshVertex, frame, o, r.clipFromWorld);
-  r.setFrameUniforms(r.meshPixel, frame, o, r.clipFromWorld);  // leaves it bound
-  r.bound = &r.meshPixel;
+  r.model = o.model.value_or(frame.model);
+  Impl::ModelPrograms& progs = r.current();
+  r.setFrameUniforms(progs.sphere, frame, o, r.clipFromWorld);
+  r.setFrameUniforms(progs.meshVertex, frame, o, r.clipFromWorld);
+  r.setFrameUniforms(progs.meshPixel, frame, o, r.clipFromWorld);  // leaves it bound
+  r.bound = &progs.meshPixel;
   glDisable(GL_CULL_FACE);  // two-sided meshes: the side facing the viewer is lit (SPEC §7)
   glDisable(GL_DEPTH_CLAMP);
 }
@@ -407,8 +429,9 @@ void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
   }
   // Per pixel: ray-cast in the fragment shader over the back faces of the bounding box
   // (front faces culled), writing the sphere's true depth.
-  r.use(r.sphereProgram);
-  r.setObjectUniforms(r.sphereProgram, m, worldFromObject);
+  LitProgram& sphere = r.current().sphere;
+  r.use(sphere);
+  r.setObjectUniforms(sphere, m, worldFromObject);
   // A mirroring transform reverses the proxy's winding.
   glFrontFace(glm::determinant(glm::mat3(worldFromObject)) < 0.0f ? GL_CW : GL_CCW);
   r.proxy.draw();

@@ -5,7 +5,11 @@
 const int ILLUM_MAX_LIGHTS = 16;
 
 uniform vec3 uEye;              // camera position A
+#ifdef ILLUM_FIXED_MODEL
+const int uModel = ILLUM_FIXED_MODEL;  // the renderer builds one program per model
+#else
 uniform int uModel;             // ILLUM_MODEL_*
+#endif
 uniform int uComponents;        // ILLUM_AMBIENT | ILLUM_DIFFUSE | ILLUM_SPECULAR
 uniform vec3 uSceneAmbient;     // the scene's ambient light
 uniform vec3 uInfiniteViewer;   // camera's backward axis (opengl model's V)
