@@ -10,15 +10,15 @@
 #include "illum/mesh_topology.h"
 
 #include <algorithm>
-#include <cstdint>
-#include <memory>
-#include <numeric>
-#include <unordered_map>
 #include <atomic>
+#include <cstdint>
+#include <glm/geometric.hpp>
+#include <memory>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <glm/geometric.hpp>
+#include <unordered_map>
+#include <vector>
 
 namespace illum {
 namespace {
