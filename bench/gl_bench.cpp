@@ -253,28 +253,9 @@ out vec4 fragColor;
 void main() { fragColor = vec4(illum_clamp_color(vColor), 1.0); }
 )";
 
-// A vertex stage for per-pixel shading alone: mesh_vert.glsl without its per-vertex branch
-// (the same transforms, vColor left 0), the other half of the same diagnostic.
-const char* const kTransformOnlyVert = R"(layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-uniform mat4 uClipFromWorld;
-uniform mat4 uWorldFromObject;
-uniform mat3 uNormalFromObject;
-out vec3 vPosition;
-out vec3 vNormal;
-out vec3 vColor;
-void main() {
-  vec4 p = uWorldFromObject * vec4(aPosition, 1.0);
-  vPosition = p.xyz;
-  vNormal = normalize(uNormalFromObject * aNormal);
-  vColor = vec3(0.0);
-  gl_Position = uClipFromWorld * p;
-}
-)";
-
 enum class MinimalMode {
   PerPixel,              // the renderer's programs, per pixel: meshes + sphere impostors
-  PerPixelTransformOnly, // the same with kTransformOnlyVert as the meshes' vertex stage
+  PerPixelUniformModel,  // the same sources with the model a uniform (no ILLUM_FIXED_MODEL)
   PerVertexPassThrough,  // mesh_vert per vertex + kPassThroughFrag; spheres tessellated (32)
 };
 
@@ -286,13 +267,15 @@ class MinimalGl {
       : width_(w), height_(h), bg_(s.background) {
     using namespace illum::gl;
     const bool pv = mode == MinimalMode::PerVertexPassThrough;
-    const bool tf = mode == MinimalMode::PerPixelTransformOnly;
+    const bool um = mode == MinimalMode::PerPixelUniformModel;
     // The renderer's programs: the same sources built for the scene's model
-    // (ILLUM_FIXED_MODEL) and, per vertex, with ILLUM_PER_VERTEX.
-    const std::string fixed = "#define ILLUM_FIXED_MODEL " + std::to_string(static_cast<int>(s.model)) + "\n";
+    // (ILLUM_FIXED_MODEL; in the diagnostic, the model a uniform, as before the renderer had
+    // a program per model) and, per vertex, with ILLUM_PER_VERTEX.
+    const std::string fixed =
+        um ? std::string() : "#define ILLUM_FIXED_MODEL " + std::to_string(static_cast<int>(s.model)) + "\n";
     const std::string defs = fixed + (pv ? "#define ILLUM_PER_VERTEX 1\n" : "");
     const char* defines = defs.c_str();
-    meshProgram_ = buildProgram("mesh", assembleStage(tf ? kTransformOnlyVert : embedded::mesh_vert, true, defines),
+    meshProgram_ = buildProgram("mesh", assembleStage(embedded::mesh_vert, true, defines),
                                 assembleStage(pv ? kPassThroughFrag : embedded::mesh_frag, true, defines));
     sphereProgram_ = buildProgram("sphere", assembleStage(embedded::sphere_vert, true, fixed.c_str()),
                                   assembleStage(embedded::sphere_frag, true, fixed.c_str()));
@@ -491,11 +474,11 @@ class ImmediateGl {
 struct Row {
   std::string scene;
   std::size_t triangles = 0, sphereTriangles = 0, spheres = 0;
-  Stats illum, minimal, illumPerVertex, minimalPerVertex, minimalTransformOnly, immediate;
+  Stats illum, minimal, illumPerVertex, minimalPerVertex, minimalUniformModel, immediate;
   Stats illumNoCull, immediateCull;
   int culled = 0, meshDraws = 0;  // illum's draws that culled back faces, of its mesh draws
   double uploadPlain = 0, uploadSolids = 0;  // setScene ms without and with finding solids
-  std::string check, checkPerVertex, checkTransformOnly, checkNoCull;
+  std::string check, checkPerVertex, checkUniformModel, checkNoCull;
   std::size_t coverIllum = 0, coverImmediate = 0;
 };
 
@@ -608,7 +591,7 @@ int main(int argc, char** argv) {
       }
       auto minimal = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height);
       auto minimalPv = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerVertexPassThrough);
-      auto minimalTf = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerPixelTransformOnly);
+      auto minimalUm = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerPixelUniformModel);
       compat->makeCurrent();
       glPushAttrib(GL_ALL_ATTRIB_BITS);
       ImmediateGl imm(b.scene, opt.width, opt.height, false);
@@ -625,7 +608,7 @@ int main(int argc, char** argv) {
                                              {onCompat, [&] { imm.frame(); }},
                                              {onCore, [&] { renderer->draw(b.scene, pv); }},
                                              {onCore, [&] { minimalPv->frame(); }},
-                                             {onCore, [&] { minimalTf->frame(); }},
+                                             {onCore, [&] { minimalUm->frame(); }},
                                              {onCore, [&] { renderer->draw(b.scene, noCull); }},
                                              {onCompat, [&] { immCull.frame(); }}},
                                             opt);
@@ -634,7 +617,7 @@ int main(int argc, char** argv) {
       row.immediate = st[2];
       row.illumPerVertex = st[3];
       row.minimalPerVertex = st[4];
-      row.minimalTransformOnly = st[5];
+      row.minimalUniformModel = st[5];
       row.illumNoCull = st[6];
       row.immediateCull = st[7];
 
@@ -653,8 +636,8 @@ int main(int argc, char** argv) {
       const Image a = coreFb->read();
       minimal->frame();
       row.check = compareImages(a, coreFb->read());
-      minimalTf->frame();
-      row.checkTransformOnly = compareImages(a, coreFb->read());
+      minimalUm->frame();
+      row.checkUniformModel = compareImages(a, coreFb->read());
       renderer->draw(b.scene, noCull);
       row.checkNoCull = compareImages(a, coreFb->read());
       row.coverIllum = coverage(a, b.scene.background);
@@ -666,16 +649,16 @@ int main(int argc, char** argv) {
       renderer.reset();
       minimal.reset();
       minimalPv.reset();
-      minimalTf.reset();
+      minimalUm.reset();
       std::fprintf(stderr,
                    "%-9s illum %.2f  minimal %.2f  immediate %.2f (culled %.2f)  illum without culling %.2f  "
                    "illum per-vertex %.2f  "
-                   "pass-through per-vertex %.2f  transform-only per-pixel %.2f ms (%d frames) "
-                   "%s; per-vertex %s; transform-only %s\n",
+                   "pass-through per-vertex %.2f  model-uniform per-pixel %.2f ms (%d frames) "
+                   "%s; per-vertex %s; model-uniform %s\n",
                    b.name.c_str(), row.illum.median, row.minimal.median, row.immediate.median,
-                   row.immediateCull.median, row.illumNoCull.median, row.illumPerVertex.median, row.minimalPerVertex.median, row.minimalTransformOnly.median,
+                   row.immediateCull.median, row.illumNoCull.median, row.illumPerVertex.median, row.minimalPerVertex.median, row.minimalUniformModel.median,
                    row.illum.frames, row.check.c_str(), row.checkPerVertex.c_str(),
-                   row.checkTransformOnly.c_str());
+                   row.checkUniformModel.c_str());
     }
     core->makeCurrent();
     coreFb.reset();
@@ -732,15 +715,15 @@ int main(int argc, char** argv) {
                 r.illumPerVertex.median / r.minimalPerVertex.median, r.checkPerVertex.c_str());
     allIdentical = allIdentical && r.checkPerVertex == "identical";
   }
-  std::printf("\nPer pixel, the meshes' vertex stage without its per-vertex branch (diagnostic):\n\n");
-  std::printf("| scene | illum median ms | minimal, transform-only vertex shader, median ms | "
-              "illum / transform-only | images |\n");
+  std::printf("\nPer pixel, the programs with the model a uniform instead of a constant (diagnostic):\n\n");
+  std::printf("| scene | illum median ms | minimal, model a uniform, median ms | "
+              "model a uniform / illum | images |\n");
   std::printf("|---|---:|---:|---:|---|\n");
   for (const Row& r : rows) {
     std::printf("| %s | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(), r.illum.median,
-                r.minimalTransformOnly.median, r.illum.median / r.minimalTransformOnly.median,
-                r.checkTransformOnly.c_str());
-    allIdentical = allIdentical && r.checkTransformOnly == "identical";
+                r.minimalUniformModel.median, r.minimalUniformModel.median / r.illum.median,
+                r.checkUniformModel.c_str());
+    allIdentical = allIdentical && r.checkUniformModel == "identical";
   }
   std::printf("\nmin ms (illum / minimal / immediate / immediate culled / illum per-vertex / pass-through "
               "per-vertex / illum without culling):");
