@@ -89,9 +89,14 @@ int render(const std::string& scenePath, const ImageArgs& args) {
       bool traced = scene.raytrace.shadows;
       for (const Object& obj : scene.objects)
         traced = traced || obj.material.reflection > 0.0f || obj.material.transparency > 0.0f;
+      bool detailed = false;
+      for (const Object& obj : scene.objects) detailed = detailed || obj.material.hasDetail();
       if (traced)
         std::fprintf(stderr, "illum: note: the OpenGL renderer draws the local model only; "
                              "shadows, mirrors and refraction need the CPU renderer\n");
+      if (detailed)
+        std::fprintf(stderr, "illum: note: the OpenGL renderer draws the materials' plain colours; "
+                             "textures, bump and normal maps need the CPU renderer\n");
     }
     save(gl ? gl::renderGl(scene, o, shading) : illum::render(scene, o), args);
   });
