@@ -85,19 +85,8 @@ int render(const std::string& scenePath, const ImageArgs& args) {
     if (gl && o.samples && *o.samples > 1)
       throw InputError("--spp needs the CPU renderer (the OpenGL renderer draws one sample per pixel)");
     const Scene scene = loadScene(scenePath);
-    if (gl && !args.quiet) {
-      bool traced = scene.raytrace.shadows;
-      for (const Object& obj : scene.objects)
-        traced = traced || obj.material.reflection > 0.0f || obj.material.transparency > 0.0f;
-      bool detailed = false;
-      for (const Object& obj : scene.objects) detailed = detailed || obj.material.hasDetail();
-      if (traced)
-        std::fprintf(stderr, "illum: note: the OpenGL renderer draws the local model only; "
-                             "shadows, mirrors and refraction need the CPU renderer\n");
-      if (detailed)
-        std::fprintf(stderr, "illum: note: the OpenGL renderer draws the materials' plain colours; "
-                             "textures, bump and normal maps need the CPU renderer\n");
-    }
+    if (gl && !args.quiet)
+      for (const std::string& note : gl::glOmissions(scene)) std::fprintf(stderr, "illum: note: %s\n", note.c_str());
     save(gl ? gl::renderGl(scene, o, shading) : illum::render(scene, o), args);
   });
 }

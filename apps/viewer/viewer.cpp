@@ -147,6 +147,7 @@ void reloadIfChanged(ViewState& s, Camera& fileCamera) {
     s.geometryChanged = true;
     s.loadError.clear();
     s.status = "reloaded " + s.scenePath;
+    for (const std::string& note : gl::glOmissions(s.scene)) s.status += "\nnote: " + note;
   } catch (const InputError& e) {
     s.loadError = e.what();  // keep showing the last good scene
   }
@@ -238,6 +239,7 @@ int run(const ViewerOptions& o) {
     return 1;
   }
   fileCamera = s.scene.camera;
+  for (const std::string& note : gl::glOmissions(s.scene)) s.status += (s.status.empty() ? "note: " : "\nnote: ") + note;
   s.readCamera();
   s.viewWidth = o.width;
   s.viewHeight = o.height;

@@ -535,6 +535,18 @@ void Framebuffer::blitToWindow(int x, int y) const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+std::vector<std::string> glOmissions(const Scene& scene) {
+  bool traced = scene.raytrace.shadows, detailed = false;
+  for (const Object& obj : scene.objects) {
+    traced = traced || obj.material.reflection > 0.0f || obj.material.transparency > 0.0f;
+    detailed = detailed || obj.material.hasDetail();
+  }
+  std::vector<std::string> notes;
+  if (traced) notes.push_back("the OpenGL renderer draws the local model only; shadows, mirrors and refraction need the CPU renderer");
+  if (detailed) notes.push_back("the OpenGL renderer draws the materials' plain colours; textures, bump and normal maps need the CPU renderer");
+  return notes;
+}
+
 Image renderGl(const Scene& scene, const RenderOptions& options, Shading shading) {
   if (options.width <= 0 || options.height <= 0)
     throw InputError("image size must be positive, got " + std::to_string(options.width) + "x" +

@@ -319,3 +319,18 @@ TEST(GlParity, SphereProxyIsConvexAndContainsTheUnitSphere) {
   // Tighter than the cube [-1,1]^3 (corners at 1.73): every corner within 5 % of the sphere.
   for (const glm::vec3& p : m.positions) EXPECT_LT(glm::length(p), 1.05f);
 }
+
+TEST(GlParity, OmissionsAreNamed) {
+  Scene s;
+  s.objects.push_back(Object::sphere(glm::vec3(0.0f), 1.0f, Material()));
+  EXPECT_TRUE(gl::glOmissions(s).empty());
+  s.objects[0].material.reflection = 0.5f;
+  ASSERT_EQ(gl::glOmissions(s).size(), 1u);
+  EXPECT_NE(gl::glOmissions(s)[0].find("mirrors"), std::string::npos);
+  s.objects[0].material.reflection = 0.0f;
+  s.objects[0].material.bump.kind = Texture::Kind::Waves;
+  ASSERT_EQ(gl::glOmissions(s).size(), 1u);
+  EXPECT_NE(gl::glOmissions(s)[0].find("bump"), std::string::npos);
+  s.raytrace.shadows = true;
+  EXPECT_EQ(gl::glOmissions(s).size(), 2u);
+}

@@ -117,6 +117,11 @@ class Framebuffer {
   int width_, height_;
 };
 
+/// What the OpenGL renderer leaves out of this scene (it draws the local model with the
+/// materials' plain colours): one note per kind, e.g. "shadows, mirrors and refraction need
+/// the CPU renderer"; empty when it draws the scene whole.
+std::vector<std::string> glOmissions(const Scene& scene);
+
 /// Renders a scene headless with OpenGL (EGL context created on first use and kept).
 /// Throws GlError when no context can be made.
 Image renderGl(const Scene& scene, const RenderOptions& options,
