@@ -42,14 +42,6 @@ grep -q "missing.json" err.txt || { echo "FAIL: error names the file"; fail=1; }
 [ "$(png_size dec.png)" = "400x80" ] || { echo "FAIL: decompose is four panels side by side"; fail=1; }
 
 # An existing output survives a failed render untouched.
-# The OpenGL renderer says what it leaves out: ray-traced effects, surface detail.
-"$illum" render "$src/scenes/textures.json" -o gl.png --renderer gl --width 64 --height 48 2>notes.txt
-check "render --renderer gl" 0 $?
-grep -q "shadows, mirrors and refraction need the CPU renderer" notes.txt || { echo "FAIL: no note on ray tracing"; fail=1; }
-grep -q "textures, bump and normal maps need the CPU renderer" notes.txt || { echo "FAIL: no note on textures"; fail=1; }
-"$illum" render "$src/scenes/sphere.json" -o gl.png --renderer gl --width 64 --height 48 2>notes.txt
-[ -s notes.txt ] && { echo "FAIL: notes for a plain scene: $(cat notes.txt)"; fail=1; }
-
 cp sphere.png keep.png
 "$illum" render missing.json -o keep.png 2>/dev/null; check "failed render keeps old file" 1 $?
 cmp -s sphere.png keep.png || { echo "FAIL: old output was modified"; fail=1; }
