@@ -126,6 +126,11 @@ void onScroll(GLFWwindow* w, double, double dy) {
   mouseWheel(s, dy);
 }
 
+// Adds to the panel's status what the OpenGL picture leaves out of the scene (gl::glOmissions).
+void addOmissionNotes(ViewState& s) {
+  for (const std::string& note : gl::glOmissions(s.scene)) s.status += (s.status.empty() ? "note: " : "\nnote: ") + note;
+}
+
 // Reloads the scene when its file changed on disk (checked twice a second). The user's
 // camera stays unless the file's camera itself changed.
 void reloadIfChanged(ViewState& s, Camera& fileCamera) {
@@ -147,7 +152,7 @@ void reloadIfChanged(ViewState& s, Camera& fileCamera) {
     s.geometryChanged = true;
     s.loadError.clear();
     s.status = "reloaded " + s.scenePath;
-    for (const std::string& note : gl::glOmissions(s.scene)) s.status += "\nnote: " + note;
+    addOmissionNotes(s);
   } catch (const InputError& e) {
     s.loadError = e.what();  // keep showing the last good scene
   }
@@ -239,7 +244,7 @@ int run(const ViewerOptions& o) {
     return 1;
   }
   fileCamera = s.scene.camera;
-  for (const std::string& note : gl::glOmissions(s.scene)) s.status += (s.status.empty() ? "note: " : "\nnote: ") + note;
+  addOmissionNotes(s);
   s.readCamera();
   s.viewWidth = o.width;
   s.viewHeight = o.height;

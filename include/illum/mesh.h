@@ -23,6 +23,8 @@ struct Mesh {
   void computeNormalsIfMissing();
   /// Checks indices and sizes; throws InputError naming `what` if inconsistent.
   void validate(const std::string& what) const;
+  /// The axis-aligned bounding box of the positions (both 0 when there are none).
+  void bounds(glm::vec3& lo, glm::vec3& hi) const;
 };
 
 /// The mesh with positions transformed by M and normals by its inverse transpose.

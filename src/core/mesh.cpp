@@ -26,6 +26,14 @@ void Mesh::computeNormalsIfMissing() {
   }
 }
 
+void Mesh::bounds(glm::vec3& lo, glm::vec3& hi) const {
+  lo = hi = positions.empty() ? glm::vec3(0.0f) : positions[0];
+  for (const glm::vec3& p : positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+}
+
 void Mesh::validate(const std::string& what) const {
   if (!normals.empty() && normals.size() != positions.size())
     throw InputError(what + ": " + std::to_string(normals.size()) + " normals for " +

@@ -102,11 +102,8 @@ bool pairSeams(const Mesh& m, const std::vector<HalfEdge>& open, float eps, Part
 bool boundsSolid(const Mesh& m) {
   const std::size_t nv = m.positions.size(), nt = m.triangles.size();
   if (nt == 0 || nv == 0 || nt > 0xffffffffu / 3 || nv > 0xfffffff0u) return false;
-  glm::vec3 lo = m.positions[0], hi = m.positions[0];
-  for (const glm::vec3& p : m.positions) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
+  glm::vec3 lo, hi;
+  m.bounds(lo, hi);
   const glm::vec3 extent = hi - lo;
   const float size = std::max({extent.x, extent.y, extent.z});
   if (!(size > 0.0f)) return false;

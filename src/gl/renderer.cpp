@@ -84,11 +84,7 @@ struct GpuMesh {
 
   void upload(const Mesh& m, bool findSolid) {
     solid = findSolid && boundsSolid(m);
-    lo = hi = m.positions.empty() ? glm::vec3(0.0f) : m.positions[0];
-    for (const glm::vec3& p : m.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
+    m.bounds(lo, hi);
     Mesh copy;
     const Mesh* src = &m;
     if (m.normals.size() != m.positions.size()) {
@@ -170,7 +166,10 @@ struct Renderer::Impl {
     return m;
   }
   // The mesh program of the current shading mode.
-  LitProgram& mesh() { return options.shading == Shading::PerVertex ? current().meshVertex : current().meshPixel; }
+  LitProgram& mesh() {
+    ModelPrograms& m = current();
+    return options.shading == Shading::PerVertex ? m.meshVertex : m.meshPixel;
+  }
 
   static void build(ModelPrograms& m, Model model) {
     const std::string fixed = "#define ILLUM_FIXED_MODEL " + std::to_string(static_cast<int>(model)) + "\n";

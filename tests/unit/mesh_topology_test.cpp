@@ -92,3 +92,13 @@ TEST(MeshTopology, FlatOrNonManifoldMeshesDoNot) {
   bad.triangles.push_back({0, 1, 9});  // index out of range
   EXPECT_FALSE(boundsSolid(bad));
 }
+
+TEST(MeshTopology, BoundsAreTheExtremesOfThePositions) {
+  glm::vec3 lo, hi;
+  tetrahedron(glm::vec3(1, 2, 3), 0.5f).bounds(lo, hi);
+  EXPECT_EQ(lo, glm::vec3(0.5f, 1.5f, 2.5f));
+  EXPECT_EQ(hi, glm::vec3(1.5f, 2.5f, 3.5f));
+  Mesh().bounds(lo, hi);
+  EXPECT_EQ(lo, glm::vec3(0.0f));
+  EXPECT_EQ(hi, glm::vec3(0.0f));
+}
