@@ -9,7 +9,9 @@
 // Each frame ends with glFinish(). Prints a Markdown table (docs/performance.md).
 //
 //   gl_bench [--width W] [--height H] [--budget SECONDS] [--max-frames N] [--min-frames N]
-//            [--scenes shine,mesh100k,mesh1m]
+//            [--scenes shine,mesh100k,mesh1m] [--give-back-frame-memory]
+// --give-back-frame-memory leaves glibc's trim threshold as it is (illum::gl::keepFrameMemory
+// not called), to measure what keeping the frame memory gains.
 
 #include <epoxy/gl.h>
 
@@ -51,6 +53,7 @@ struct Options {
   int width = 1280, height = 720;
   double budget = 10.0;  // seconds of measured frames per scene and 3 variants (after warm-up)
   int maxFrames = 30, minFrames = 5, warmup = 3;
+  bool keepFrameMemory = true;  // --give-back-frame-memory: glibc's default, for comparison
   std::vector<std::string> scenes{"shine", "mesh100k", "mesh1m"};
 };
 
@@ -533,10 +536,11 @@ Options parse(int argc, char** argv) {
     else if (a == "--max-frames") o.maxFrames = std::stoi(value());
     else if (a == "--min-frames") o.minFrames = std::stoi(value());
     else if (a == "--scenes") o.scenes = split(value());
+    else if (a == "--give-back-frame-memory") o.keepFrameMemory = false;
     else {
       std::fprintf(stderr,
                    "usage: gl_bench [--width W] [--height H] [--budget SECONDS] [--max-frames N] "
-                   "[--min-frames N] [--scenes shine,mesh100k,mesh1m]\n");
+                   "[--min-frames N] [--scenes shine,mesh100k,mesh1m] [--give-back-frame-memory]\n");
       std::exit(a == "--help" || a == "-h" ? 0 : 2);
     }
   }
@@ -551,7 +555,7 @@ int main(int argc, char** argv) {
   const Options opt = parse(argc, argv);
   // As the viewer and the program API do: without it, whether llvmpipe's per-frame memory is
   // faulted in again each frame depends on what the process freed before (2x on mesh1m).
-  illum::gl::keepFrameMemory();
+  if (opt.keepFrameMemory) illum::gl::keepFrameMemory();
   std::vector<BenchScene> scenes;
   for (const std::string& n : opt.scenes) scenes.push_back(makeBenchScene(n));
   std::vector<Row> rows(scenes.size());
