@@ -16,7 +16,7 @@ g3x_flags() {
 start_xvfb() {
   local n
   for n in $(seq "$1" "$2"); do [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ] || { disp=$n; break; }; done
-  Xvfb :$disp -screen 0 "$3" -nolisten tcp >/dev/null 2>&1 &
+  Xvfb :$disp -screen 0 "$3" -nolisten tcp -noreset >/dev/null 2>&1 &  # -noreset: no window between one client leaving and the next arriving
   _xvfb_pid=$!
   trap 'kill $_xvfb_pid 2>/dev/null; wait $_xvfb_pid 2>/dev/null' EXIT  # gone before the next test picks a display
   for n in $(seq 600); do xdpyinfo -display :$disp >/dev/null 2>&1 && return 0; sleep 0.1; done

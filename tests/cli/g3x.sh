@@ -219,8 +219,14 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
     xdotool key X; xdotool key X; xdotool key z; sleep 0.1   # light +0.25 x, −0.125 z
     xdotool key n; xdotool key n; xdotool key n; sleep 0.1   # the key action, 3 times
     xdotool key ctrl+w; xdotool key ctrl+p; sleep 0.5
-    xdotool key question; sleep 0.5                    # the ? panel over the drawing area
-    import -window $wid help.png 2>/dev/null || echo "no screenshot (imagemagick's import)"
+    xdotool key question                               # the ? panel over the drawing area
+    # Captured once it shows (a loaded machine, or the sanitizer build, redraws late), 10 s at most.
+    for i in $(seq 20); do
+      sleep 0.5
+      import -window $wid help.png 2>/dev/null || { echo "no screenshot (imagemagick's import)"; break; }
+      convert help.png -depth 8 help.ppm 2>/dev/null && PYTHONPATH="$src/tests/cli" python3 -c \
+        "import sys; from png import read_ppm, pixel; sys.exit(pixel(read_ppm('help.ppm'), 30, 285) == (255, 255, 255))" && break
+    done
     xdotool key question; sleep 0.2
     # The controls' strip at the right of the 400x300 drawing area: the "level" scrollbar
     # (clicked near its right end) and the "flag" switch.
