@@ -71,7 +71,7 @@ file(GLOB ILLUM_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gl/*.cpp)
 add_library(illum_gl ${ILLUM_GL_SOURCES} ${ILLUM_EMBEDDED_GLSL})
 add_library(illum::gl ALIAS illum_gl)
 target_include_directories(illum_gl PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(illum_gl PUBLIC illum::core PRIVATE PkgConfig::EPOXY)
+target_link_libraries(illum_gl PUBLIC illum::core PRIVATE PkgConfig::EPOXY TBB::tbb)
 
 # --- illum::g3x: libg3x's API on illum (libg3x.so + g3x.pc), for the course's C programs ---
 find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)

@@ -6,6 +6,9 @@
 //     lighting (GL_LIGHT0 at (5,5,5), g3x_Material's glMaterial values), every triangle sent
 //     from double arrays with glNormal3dv/glVertex3dv between one glBegin(GL_TRIANGLES) and
 //     glEnd every frame (as the course's sphere.c draws), with and without back-face culling.
+// illum is measured as it draws by default (on a software rasteriser it culls large meshes on
+// the CPU first, DrawOptions::cpuCulling) and without CPU culling, which draws exactly what the
+// minimal program draws (the overhead column compares those two).
 // Each frame ends with glFinish(). Prints a Markdown table (docs/performance.md).
 //
 //   gl_bench [--width W] [--height H] [--budget SECONDS] [--max-frames N] [--min-frames N]
@@ -478,10 +481,12 @@ struct Row {
   std::string scene;
   std::size_t triangles = 0, sphereTriangles = 0, spheres = 0;
   Stats illum, minimal, illumPerVertex, minimalPerVertex, minimalUniformModel, immediate;
-  Stats illumNoCull, immediateCull;
+  Stats illumNoCull, immediateCull, illumNoCpu;
+  std::size_t submitted = 0;  // mesh triangles illum handed to GL in a frame (CPU culling)
+  bool software = false;      // illum saw a software rasteriser (CpuCulling::Auto culls)
   int culled = 0, meshDraws = 0;  // illum's draws that culled back faces, of its mesh draws
   double uploadPlain = 0, uploadSolids = 0;  // setScene ms without and with finding solids
-  std::string check, checkPerVertex, checkUniformModel, checkNoCull;
+  std::string check, checkPerVertex, checkUniformModel, checkNoCull, checkNoCpu;
   std::size_t coverIllum = 0, coverImmediate = 0;
 };
 
@@ -600,11 +605,15 @@ int main(int argc, char** argv) {
       glPushAttrib(GL_ALL_ATTRIB_BITS);
       ImmediateGl imm(b.scene, opt.width, opt.height, false);
       ImmediateGl immCull(b.scene, opt.width, opt.height, true);
-      illum::gl::DrawOptions pp, pv, noCull;
-      pp.width = pv.width = noCull.width = opt.width;
-      pp.height = pv.height = noCull.height = opt.height;
+      illum::gl::DrawOptions pp, pv, noCull, noCpu;
+      pp.width = pv.width = noCull.width = noCpu.width = opt.width;
+      pp.height = pv.height = noCull.height = noCpu.height = opt.height;
       pv.shading = illum::gl::Shading::PerVertex;
+      // Without CPU culling: illum drawing exactly what the minimal program draws (overhead).
+      noCpu.cpuCulling = illum::gl::CpuCulling::Never;
+      // And without culling solids' back faces either.
       noCull.cullSolids = false;
+      noCull.cpuCulling = illum::gl::CpuCulling::Never;
       const auto onCore = [&] { core->makeCurrent(); coreFb->bind(); };
       const auto onCompat = [&] { compat->makeCurrent(); compatFb->bind(); };
       const std::vector<Stats> st = measure({{onCore, [&] { renderer->draw(b.scene, pp); }},
@@ -614,7 +623,8 @@ int main(int argc, char** argv) {
                                              {onCore, [&] { minimalPv->frame(); }},
                                              {onCore, [&] { minimalUm->frame(); }},
                                              {onCore, [&] { renderer->draw(b.scene, noCull); }},
-                                             {onCompat, [&] { immCull.frame(); }}},
+                                             {onCompat, [&] { immCull.frame(); }},
+                                             {onCore, [&] { renderer->draw(b.scene, noCpu); }}},
                                             opt);
       row.illum = st[0];
       row.minimal = st[1];
@@ -624,6 +634,7 @@ int main(int argc, char** argv) {
       row.minimalUniformModel = st[5];
       row.illumNoCull = st[6];
       row.immediateCull = st[7];
+      row.illumNoCpu = st[8];
 
       // Light checks: the same pixels from illum and the minimal programs; immediate mode
       // covers about the same pixels (another model, Gouraud, tessellated spheres).
@@ -636,6 +647,8 @@ int main(int argc, char** argv) {
       onCore();
       renderer->draw(b.scene, pp);
       row.culled = renderer->culledDraws();
+      row.submitted = renderer->submittedTriangles();
+      row.software = renderer->softwareRasterizer();
       for (const Object& o : b.scene.objects) row.meshDraws += o.kind == Object::Kind::Mesh;
       const Image a = coreFb->read();
       minimal->frame();
@@ -644,6 +657,8 @@ int main(int argc, char** argv) {
       row.checkUniformModel = compareImages(a, coreFb->read());
       renderer->draw(b.scene, noCull);
       row.checkNoCull = compareImages(a, coreFb->read());
+      renderer->draw(b.scene, noCpu);
+      row.checkNoCpu = compareImages(a, coreFb->read());
       row.coverIllum = coverage(a, b.scene.background);
       renderer->draw(b.scene, pv);
       const Image apv = coreFb->read();
@@ -655,11 +670,11 @@ int main(int argc, char** argv) {
       minimalPv.reset();
       minimalUm.reset();
       std::fprintf(stderr,
-                   "%-9s illum %.2f  minimal %.2f  immediate %.2f (culled %.2f)  illum without culling %.2f  "
+                   "%-9s illum %.2f (without CPU culling %.2f, %zu of %zu triangles handed to GL)  minimal %.2f  immediate %.2f (culled %.2f)  illum without culling %.2f  "
                    "illum per-vertex %.2f  "
                    "pass-through per-vertex %.2f  model-uniform per-pixel %.2f ms (%d frames) "
                    "%s; per-vertex %s; model-uniform %s\n",
-                   b.name.c_str(), row.illum.median, row.minimal.median, row.immediate.median,
+                   b.name.c_str(), row.illum.median, row.illumNoCpu.median, row.submitted, row.triangles, row.minimal.median, row.immediate.median,
                    row.immediateCull.median, row.illumNoCull.median, row.illumPerVertex.median, row.minimalPerVertex.median, row.minimalUniformModel.median,
                    row.illum.frames, row.check.c_str(), row.checkPerVertex.c_str(),
                    row.checkUniformModel.c_str());
@@ -681,30 +696,41 @@ int main(int argc, char** argv) {
   std::printf("%dx%d, each frame ends with glFinish(); medians after %d warm-up frames; all variants "
               "interleaved frame by frame (untimed context switches)\n\n",
               opt.width, opt.height, opt.warmup);
-  std::printf("| scene | triangles | illum median ms | minimal GL median ms | overhead | "
+  std::printf("| scene | triangles | illum median ms | illum without CPU culling, ms | minimal GL median ms | "
+              "overhead (illum without CPU culling / minimal) | "
               "immediate-mode median ms | immediate / illum | immediate mode, back faces culled, ms | "
               "that / illum | frames | illum frame = minimal frame |\n");
-  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
   bool allIdentical = true;
   for (const Row& r : rows) {
-    const double overhead = 100.0 * (r.illum.median - r.minimal.median) / r.minimal.median;
+    const double overhead = 100.0 * (r.illumNoCpu.median - r.minimal.median) / r.minimal.median;
     std::string tri = std::to_string(r.triangles);
     if (r.spheres)
       tri = std::to_string(r.spheres) + " exact spheres (illum, minimal: " + std::to_string(illum::gl::sphereProxy().triangleCount() * r.spheres) +
             " impostor-proxy triangles; immediate: " + std::to_string(r.sphereTriangles * r.spheres) + ")";
-    std::printf("| %s | %s | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %.2f | %.2f | %d | %s |\n", r.scene.c_str(),
-                tri.c_str(), r.illum.median, r.minimal.median, overhead, r.immediate.median,
+    std::printf("| %s | %s | %.2f | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %.2f | %.2f | %d | %s |\n", r.scene.c_str(),
+                tri.c_str(), r.illum.median, r.illumNoCpu.median, r.minimal.median, overhead, r.immediate.median,
                 r.immediate.median / r.illum.median, r.immediateCull.median,
                 r.immediateCull.median / r.illum.median, r.illum.frames, r.check.c_str());
-    allIdentical = allIdentical && r.check == "identical";
+    allIdentical = allIdentical && r.check == "identical" && r.checkNoCpu == "identical";
   }
-  std::printf("\nillum's back-face culling of solids (DrawOptions::cullSolids), per pixel:\n\n");
+  std::printf("\nillum's CPU culling (DrawOptions::cpuCulling, Auto: on for meshes of 20,000 triangles or more on "
+              "a software rasteriser), per pixel:\n\n");
+  std::printf("| scene | mesh triangles | handed to GL | illum without CPU culling, ms | illum, ms | speed-up | "
+              "images |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---|\n");
+  for (const Row& r : rows)
+    std::printf("| %s | %zu | %zu%s | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(), r.triangles, r.submitted,
+                r.software ? "" : " (not a software rasteriser)", r.illumNoCpu.median, r.illum.median,
+                r.illumNoCpu.median / r.illum.median, r.checkNoCpu.c_str());
+  std::printf("\nillum's back-face culling of solids (DrawOptions::cullSolids), per pixel, both without CPU "
+              "culling:\n\n");
   std::printf("| scene | illum without culling, median ms | illum, median ms | speed-up | "
               "mesh draws culled | images | upload (setScene) ms, without / with finding solids |\n");
   std::printf("|---|---:|---:|---:|---:|---|---:|\n");
   for (const Row& r : rows) {
     std::printf("| %s | %.2f | %.2f | %.2f | %d of %d | %s | %.1f / %.1f |\n", r.scene.c_str(),
-                r.illumNoCull.median, r.illum.median, r.illumNoCull.median / r.illum.median, r.culled,
+                r.illumNoCull.median, r.illumNoCpu.median, r.illumNoCull.median / r.illumNoCpu.median, r.culled,
                 r.meshDraws, r.checkNoCull.c_str(), r.uploadPlain, r.uploadSolids);
   }
   std::printf("\nPer-vertex (Gouraud) shading, the like-for-like opponent of fixed-function immediate mode "
@@ -730,11 +756,11 @@ int main(int argc, char** argv) {
     allIdentical = allIdentical && r.checkUniformModel == "identical";
   }
   std::printf("\nmin ms (illum / minimal / immediate / immediate culled / illum per-vertex / pass-through "
-              "per-vertex / illum without culling):");
+              "per-vertex / illum without culling / illum without CPU culling):");
   for (const Row& r : rows)
-    std::printf("  %s %.2f / %.2f / %.2f / %.2f / %.2f / %.2f / %.2f", r.scene.c_str(), r.illum.min,
+    std::printf("  %s %.2f / %.2f / %.2f / %.2f / %.2f / %.2f / %.2f / %.2f", r.scene.c_str(), r.illum.min,
                 r.minimal.min, r.immediate.min, r.immediateCull.min, r.illumPerVertex.min,
-                r.minimalPerVertex.min, r.illumNoCull.min);
+                r.minimalPerVertex.min, r.illumNoCull.min, r.illumNoCpu.min);
   std::printf("\ncovered pixels (illum / immediate):");
   for (const Row& r : rows) std::printf("  %s %zu / %zu", r.scene.c_str(), r.coverIllum, r.coverImmediate);
   std::printf("\nreadback check, illum frames vs minimal frames (per pixel and per vertex): %s\n",

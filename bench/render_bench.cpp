@@ -7,6 +7,8 @@
 //                         Mrays/s = 1920·1080 primary rays per wall-clock second
 //   BM_BoundsSolid/mesh1m boundsSolid, what the OpenGL renderer checks at each upload to cull
 //                         the back faces of solids
+//   BM_CullTriangles/mesh1m cullTriangles at 1280x720 with back faces culled, what the
+//                         OpenGL renderer does per frame before a software rasteriser draws
 //
 // All timings are wall clock (UseRealTime): the renderer runs on all cores through TBB.
 
@@ -19,6 +21,7 @@
 #include "illum/render.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
+#include "illum/screen_culling.h"
 
 namespace {
 
@@ -93,6 +96,28 @@ void BM_BoundsSolid(benchmark::State& state, const std::string& name) {
       benchmark::Counter::kIsRate);
 }
 
+void BM_CullTriangles(benchmark::State& state, const std::string& name) {
+  const illum::Scene& s = scene(name);
+  const illum::Mesh* mesh = nullptr;
+  glm::mat4 M(1.0f);
+  for (const illum::Object& o : s.objects)
+    if (o.kind == illum::Object::Kind::Mesh) mesh = &o.mesh, M = o.worldFromObject;
+  if (!mesh) return state.SkipWithError("the bench scene has no mesh");
+  illum::ScreenCullOptions o;
+  o.width = 1280;
+  o.height = 720;
+  o.clipFromObject = s.camera.clipFromView(1280.0f / 720.0f) * s.camera.viewFromWorld() * M;
+  o.cullWinding = 1;
+  illum::ScreenCullScratch scratch;
+  std::vector<glm::uvec3> kept(mesh->triangles.size());
+  std::size_t n = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(n = illum::cullTriangles(mesh->positions, mesh->triangles, o, scratch, kept.data()));
+  state.counters["kept"] = static_cast<double>(n);
+  state.counters["Mtri/s"] = benchmark::Counter(
+      static_cast<double>(mesh->triangles.size()) * 1e-6 * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_LoadScene, mesh1m, std::string("mesh1m"))
@@ -105,6 +130,9 @@ BENCHMARK_CAPTURE(BM_Render, mesh1m, std::string("mesh1m"))
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_CAPTURE(BM_BoundsSolid, mesh1m, std::string("mesh1m"))
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_CAPTURE(BM_CullTriangles, mesh1m, std::string("mesh1m"))
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -5,9 +5,11 @@
 #include "illum/gl/renderer.h"
 
 #include <epoxy/gl.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
@@ -16,6 +18,7 @@
 #include "illum/mesh_topology.h"
 #include "illum/overlay.h"
 #include "illum/primitives.h"
+#include "illum/screen_culling.h"
 #include "illum/transform.h"
 #include "shader.h"
 
@@ -38,6 +41,8 @@ Shading parseShading(const std::string& name) {
 namespace {
 
 constexpr int kMaxLights = 16;  // ILLUM_MAX_LIGHTS in lighting.glsl
+constexpr std::size_t kCpuCullMinTriangles = 20000;  // CpuCulling::Auto's threshold
+constexpr std::size_t kCullRange = 65536;            // triangles culled, then drawn, at a time
 
 // Uniform locations of a lit program, looked up once.
 struct LitProgram {
@@ -81,6 +86,14 @@ struct GpuMesh {
   GLsizei indexCount = 0;
   bool solid = false;     // boundsSolid: back faces may be culled from outside
   glm::vec3 lo{0.0f}, hi{0.0f};  // object-space bounding box
+  // CPU culling (screen_culling.h): the geometry on the CPU, and a second index buffer and
+  // vertex array for the triangles kept, both made at the first culled draw and reused.
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+  std::vector<glm::uvec3> kept;        // range r's triangles kept from kept[r·kCullRange]
+  std::vector<std::size_t> rangeKept;  // how many each range kept
+  ScreenCullScratch scratch;
+  GLuint keptVao = 0, keptIbo = 0;
 
   void upload(const Mesh& m, bool findSolid) {
     solid = findSolid && boundsSolid(m);
@@ -116,13 +129,65 @@ struct GpuMesh {
                           reinterpret_cast<const void*>(3 * sizeof(float)));
     glBindVertexArray(0);
     indexCount = static_cast<GLsizei>(src->triangles.size() * 3);
+    positions = src->positions;
+    triangles = src->triangles;
   }
   void release() {
     if (vao) glDeleteVertexArrays(1, &vao);
     if (vbo) glDeleteBuffers(1, &vbo);
     if (ibo) glDeleteBuffers(1, &ibo);
-    vao = vbo = ibo = 0;
+    if (keptVao) glDeleteVertexArrays(1, &keptVao);
+    if (keptIbo) glDeleteBuffers(1, &keptIbo);
+    vao = vbo = ibo = keptVao = keptIbo = 0;
     solid = false;
+    positions = {};
+    triangles = {};
+    kept = {};
+    rangeKept = {};
+    scratch = {};
+  }
+  // Draws the triangles that can give a pixel under `o` (culled on the CPU); returns how
+  // many were handed to GL. The triangles go range by range: while GL (a software
+  // rasteriser's geometry stage, on this thread) draws one range, a TBB task culls the next.
+  std::size_t drawKept(const ScreenCullOptions& o) {
+    if (keptVao == 0) {  // first culled draw: the second index buffer, full size, once
+      kept.resize(triangles.size());
+      rangeKept.resize((triangles.size() + kCullRange - 1) / kCullRange);
+      glGenVertexArrays(1, &keptVao);
+      glGenBuffers(1, &keptIbo);
+      glBindVertexArray(keptVao);
+      glBindBuffer(GL_ARRAY_BUFFER, vbo);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, keptIbo);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(kept.size() * sizeof(glm::uvec3)),
+                   nullptr, GL_STREAM_DRAW);
+      glEnableVertexAttribArray(0);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                            reinterpret_cast<const void*>(3 * sizeof(float)));
+    }
+    classifyVertices(positions, o, scratch);
+    const auto cull = [this, &o](std::size_t r) {
+      rangeKept[r] = keepTriangles(triangles, r * kCullRange, (r + 1) * kCullRange, o, scratch,
+                                   kept.data() + r * kCullRange);
+    };
+    glBindVertexArray(keptVao);
+    tbb::task_group next;
+    cull(0);
+    std::size_t total = 0;
+    for (std::size_t r = 0; r < rangeKept.size(); ++r) {
+      if (r + 1 < rangeKept.size()) next.run([&cull, r] { cull(r + 1); });
+      if (const std::size_t n = rangeKept[r]) {
+        const auto bytes = static_cast<GLintptr>(total * sizeof(glm::uvec3));
+        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, bytes, static_cast<GLsizeiptr>(n * sizeof(glm::uvec3)),
+                        kept.data() + r * kCullRange);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(n * 3), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(bytes));
+        total += n;
+      }
+      next.wait();
+    }
+    return total;
   }
   void draw() const {
     glBindVertexArray(vao);
@@ -199,6 +264,9 @@ struct Renderer::Impl {
   glm::vec3 eye{0.0f}, forward{0.0f, 0.0f, -1.0f};  // the frame's camera
   float nearPlane = 0.0f;
   int culled = 0;  // draws of this frame that culled back faces
+  std::size_t submitted = 0;  // mesh triangles handed to GL this frame
+  bool software = false;      // the context is a software rasteriser
+  bool multisampled = false;  // the frame's framebuffer has sample buffers
   const LitProgram* bound = nullptr;      // the program in use
   GLuint overlayVao = 0, overlayVbo = 0;
   std::size_t overlayCapacity = 0;
@@ -268,18 +336,49 @@ struct Renderer::Impl {
     return true;
   }
 
+  // Whether this draw of `mesh` culls its triangles on the CPU first (DrawOptions::cpuCulling).
+  bool cpuCulled(const GpuMesh& mesh) const {
+    if (options.wireframe || multisampled || mesh.triangles.empty()) return false;
+    switch (options.cpuCulling) {
+      case CpuCulling::Always: return true;
+      case CpuCulling::Never: return false;
+      case CpuCulling::Auto: break;
+    }
+    return software && mesh.triangles.size() >= kCpuCullMinTriangles;
+  }
+
   // Draws a mesh with the current mesh program, culling its back faces when that cannot
-  // change a pixel; a mirroring M reverses the winding.
-  void drawLit(const GpuMesh& mesh, const glm::mat4& M) {
-    if (cullable(mesh, M)) {
+  // change a pixel (a mirroring M reverses the winding), and on the CPU first the
+  // triangles that cannot give a pixel when cpuCulled says so.
+  void drawLit(GpuMesh& mesh, const glm::mat4& M) {
+    const bool back = cullable(mesh, M);
+    const bool mirrored = glm::determinant(glm::mat3(M)) < 0.0f;
+    if (back) {
       ++culled;
       glEnable(GL_CULL_FACE);
-      glFrontFace(glm::determinant(glm::mat3(M)) < 0.0f ? GL_CW : GL_CCW);
-      mesh.draw();
-      glDisable(GL_CULL_FACE);
-      glFrontFace(GL_CCW);
+      glFrontFace(mirrored ? GL_CW : GL_CCW);
+    }
+    if (cpuCulled(mesh)) {
+      ScreenCullOptions o;
+      o.clipFromObject = clipFromWorld * M;
+      glm::mat4 absC, absM;
+      for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) {
+          absC[c][k] = std::fabs(clipFromWorld[c][k]);
+          absM[c][k] = std::fabs(M[c][k]);
+        }
+      o.clipFromObjectAbs = absC * absM;  // bounds the shader's rounding (screen_culling.h)
+      o.width = options.width;
+      o.height = options.height;
+      o.cullWinding = back ? (mirrored ? -1 : 1) : 0;
+      submitted += mesh.drawKept(o);
     } else {
       mesh.draw();
+      submitted += mesh.triangles.size();
+    }
+    if (back) {
+      glDisable(GL_CULL_FACE);
+      glFrontFace(GL_CCW);
     }
   }
 
@@ -302,6 +401,10 @@ struct Renderer::Impl {
 Renderer::Renderer(bool findSolids) : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
   r.findSolids = findSolids;
+  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string name = renderer ? renderer : "";
+  r.software = name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos ||
+               name.find("SwiftShader") != std::string::npos;
   r.current();  // the default model's programs: a broken shader shows here
   r.overlayProgram = buildProgram("overlay", assembleStage(embedded::overlay_vert, false),
                                   assembleStage(embedded::overlay_frag, false));
@@ -377,6 +480,10 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   r.forward = frame.camera.forward();
   r.nearPlane = frame.camera.near;
   r.culled = 0;
+  r.submitted = 0;
+  GLint sampleBuffers = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
+  r.multisampled = sampleBuffers > 0;  // CPU culling assumes pixel-centre sampling
   glViewport(0, 0, o.width, o.height);
   glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
   glClearDepth(1.0);
@@ -398,7 +505,7 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
 void Renderer::drawMesh(MeshHandle h, const Material& m, const glm::mat4& worldFromObject) {
   Impl& r = *impl_;
   if (h.id < 0 || static_cast<std::size_t>(h.id) >= r.meshes.size()) return;
-  const GpuMesh& mesh = r.meshes[static_cast<std::size_t>(h.id)];
+  GpuMesh& mesh = r.meshes[static_cast<std::size_t>(h.id)];
   if (mesh.indexCount == 0) return;
   r.use(r.mesh());
   r.setObjectUniforms(r.mesh(), m, worldFromObject);
@@ -406,6 +513,10 @@ void Renderer::drawMesh(MeshHandle h, const Material& m, const glm::mat4& worldF
 }
 
 int Renderer::culledDraws() const { return impl_->culled; }
+
+std::size_t Renderer::submittedTriangles() const { return impl_->submitted; }
+
+bool Renderer::softwareRasterizer() const { return impl_->software; }
 
 void Renderer::setShading(Shading shading) {
   Impl& r = *impl_;

@@ -278,6 +278,89 @@ TEST(GlCulling, NotFromInsideASolidNorWhereTheNearPlaneOpensIt) {
   EXPECT_EQ(culled, 0);
 }
 
+namespace {
+
+// Draws with the given CPU culling (and shading) and reads back; `submitted` gets the mesh
+// triangles handed to GL.
+Image8 drawCpuCulled(gl::Renderer& r, const Scene& s, int w, int h, gl::CpuCulling c,
+                     std::size_t* submitted = nullptr, gl::Shading shading = gl::Shading::PerPixel,
+                     bool wireframe = false) {
+  gl::Framebuffer fb(w, h);
+  fb.bind();
+  gl::DrawOptions d;
+  d.width = w;
+  d.height = h;
+  d.cpuCulling = c;
+  d.shading = shading;
+  d.wireframe = wireframe;
+  r.draw(s, d);
+  if (submitted) *submitted = r.submittedTriangles();
+  return to8bit(fb.read());
+}
+
+std::size_t meshTriangles(const Scene& s) {
+  std::size_t n = 0;
+  for (const Object& o : s.objects) n += o.kind == Object::Kind::Mesh ? o.mesh.triangleCount() : 0;
+  return n;
+}
+
+}  // namespace
+
+TEST(GlCulling, CpuCullingDropsTrianglesButNoPixel) {
+  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  Scene s;
+  const Material red(glm::vec3(0.85f, 0.25f, 0.15f), 0.1f, 0.5f, 0.5f, 0.8f);
+  s.objects.push_back(Object::meshObject(makeTorus(1.5f, 0.6f, 300), red));  // 90,000 small triangles
+  Object cube = Object::meshObject(makeCube(1.0f, 40), Material(glm::vec3(0.2f, 0.6f, 0.9f), 0.1f, 0.6f, 0.4f, 0.6f));
+  cube.worldFromObject = glm::mat4(glm::vec4(-1.2f, 0, 0, 0), glm::vec4(0, 0.8f, 0.2f, 0),
+                                   glm::vec4(0, 0, 1.0f, 0), glm::vec4(0.5f, -2.0f, 1.0f, 1));  // mirroring
+  s.objects.push_back(cube);
+  Object plane = Object::meshObject(makePlane(6.0f, 120), red);  // open: two-sided, seen at a grazing angle
+  plane.worldFromObject = glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0.15f, 0.99f, 0), glm::vec4(0, -0.99f, 0.15f, 0),
+                                    glm::vec4(-1.0f, 1.0f, -1.5f, 1));
+  s.objects.push_back(plane);
+  gl::Renderer r;
+  r.setScene(s);
+  const std::size_t all = meshTriangles(s);
+  for (gl::Shading shading : {gl::Shading::PerPixel, gl::Shading::PerVertex}) {
+    std::size_t never = 0, always = 0;
+    const Image8 a = drawCpuCulled(r, s, 320, 240, gl::CpuCulling::Never, &never, shading);
+    const Image8 b = drawCpuCulled(r, s, 320, 240, gl::CpuCulling::Always, &always, shading);
+    EXPECT_EQ(never, all);
+    EXPECT_LT(always, all / 2);  // back faces, off-screen parts, triangles between pixel centres
+    EXPECT_EQ(differingPixels(a, b), 0u);
+  }
+  std::size_t n = 0;
+  drawCpuCulled(r, s, 320, 240, gl::CpuCulling::Always, &n, gl::Shading::PerPixel, true);
+  EXPECT_EQ(n, all) << "a wireframe's lines are not sampled at pixel centres: nothing dropped";
+  drawCpuCulled(r, s, 320, 240, gl::CpuCulling::Auto, &n);
+  if (r.softwareRasterizer()) EXPECT_LT(n, all) << "Auto culls the large torus on a software rasteriser";
+  else EXPECT_EQ(n, all);
+}
+
+TEST(GlCulling, CpuCullingWithTheEyeAmongTheTriangles) {
+  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  Scene s;
+  // The eye inside a tessellated sphere, a torus cut by the near plane and partly behind the
+  // eye, a plane running under the eye to the far plane.
+  s.objects.push_back(Object::meshObject(makeSphere(20.0f, 200), Material(glm::vec3(0.3f, 0.7f, 0.4f), 0.2f, 0.6f, 0.3f, 0.5f)));
+  s.objects.push_back(Object::meshObject(makeTorus(3.0f, 1.0f, 200), Material()));
+  s.objects.back().worldFromObject[3] = glm::vec4(3.5f, 3.5f, 3.5f, 1);
+  Object floor = Object::meshObject(makePlane(200.0f, 150), Material(glm::vec3(0.8f), 0.1f, 0.7f, 0.2f, 0.3f));
+  floor.worldFromObject[3] = glm::vec4(0, 0, -1.0f, 1);
+  s.objects.push_back(floor);
+  s.camera.near = 0.5f;
+  s.camera.far = 60.0f;
+  gl::Renderer r;
+  r.setScene(s);
+  std::size_t never = 0, always = 0;
+  const Image8 a = drawCpuCulled(r, s, 200, 150, gl::CpuCulling::Never, &never);
+  const Image8 b = drawCpuCulled(r, s, 200, 150, gl::CpuCulling::Always, &always);
+  EXPECT_LT(always, never);
+  EXPECT_EQ(differingPixels(a, b), 0u);
+  EXPECT_GE(fractionWithin(b, to8bit(render(s, RenderOptions(200, 150))), 3), 0.99);
+}
+
 TEST(GlParity, SpheresCutByTheFarPlane) {
   // The far plane cuts through the sphere: the CPU renderer keeps the hits nearer than it,
   // and so must the impostor, whose proxy's back faces lie beyond the far plane.

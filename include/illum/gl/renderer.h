@@ -26,6 +26,16 @@ Shading parseShading(const std::string& name);
 /// Unlit overlays drawn over the lit surfaces (see illum/overlay.h).
 using Overlay = OverlayGeometry;
 
+/// Whether the renderer drops, on the CPU and before drawing, the triangles of a mesh that
+/// cannot give a pixel this frame (illum/screen_culling.h: outside the view, between pixel
+/// centres, back faces of solids). The pixels are the same; a software rasteriser, whose
+/// geometry stage runs on one thread, then gets a fraction of the triangles.
+enum class CpuCulling {
+  Auto,    ///< for meshes of 20,000 triangles or more on a software rasteriser (default)
+  Always,  ///< for every mesh (tests)
+  Never,   ///< hand every triangle to OpenGL
+};
+
 /// Options of one frame.
 struct DrawOptions {
   int width = 800, height = 600;   ///< viewport size in pixels (default 800x600)
@@ -41,6 +51,8 @@ struct DrawOptions {
   /// can be seen, so the pixels are the same and fewer triangles are rasterised (default
   /// on; never in wireframe).
   bool cullSolids = true;
+  /// CPU culling of large meshes (never in wireframe or on a multisampled framebuffer).
+  CpuCulling cpuCulling = CpuCulling::Auto;
 };
 
 /// The convex polyhedron around the unit sphere whose back faces the renderer draws for an
@@ -90,6 +102,10 @@ class Renderer {
   void endFrame();
   /// How many mesh draws of the current or last frame culled their back faces.
   int culledDraws() const;
+  /// How many mesh triangles the current or last frame handed to OpenGL (after CPU culling).
+  std::size_t submittedTriangles() const;
+  /// True when the context is a software rasteriser (llvmpipe, softpipe, SwiftShader).
+  bool softwareRasterizer() const;
   /// Draws unlit overlays with the scene's camera (after draw()).
   void drawOverlay(const Scene& scene, const Overlay& overlay, const DrawOptions& options);
 
