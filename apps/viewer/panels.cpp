@@ -18,6 +18,12 @@ void scenePanel(ViewState& s) {
   ImGui::TextDisabled("%zu triangles in %d meshes, %d drawn as solids", s.triangles, s.meshes, s.culledMeshes);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("closed meshes seen from outside: their back faces are culled (same pixels)");
+  if (s.submittedTriangles < s.triangles) {
+    ImGui::TextDisabled("%zu triangles handed to OpenGL", s.submittedTriangles);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("on a software rasteriser, large meshes are culled on the CPU first: the triangles "
+                        "off screen, between pixel centres or facing away give no pixel (same pixels)");
+  }
   if (!s.loadError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "reload failed: %s", s.loadError.c_str());
   if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
   int model = static_cast<int>(s.draw.model.value_or(s.scene.model));

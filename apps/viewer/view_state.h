@@ -51,10 +51,11 @@ struct ViewState {
   int viewWidth = 800, viewHeight = 600;
   std::string status;  ///< last message (snapshot written, ...)
 
-  // Shown in the scene panel: the frame time (smoothed), the meshes' size, and how many mesh
-  // draws culled their back faces (solids seen from outside).
+  // Shown in the scene panel: the frame time (smoothed), the meshes' size, how many mesh
+  // draws culled their back faces (solids seen from outside), and how many triangles the
+  // frame handed to GL after culling on the CPU (a software rasteriser's large meshes).
   float frameMs = 0;
-  std::size_t triangles = 0;
+  std::size_t triangles = 0, submittedTriangles = 0;
   int meshes = 0, culledMeshes = 0;
 
   /// Applies (theta, phi, dist) to the scene camera.

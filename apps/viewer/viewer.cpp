@@ -312,6 +312,7 @@ int run(const ViewerOptions& o) {
       fb.bind();
       renderer.draw(s.scene, s.draw);
       s.culledMeshes = renderer.culledDraws();
+      s.submittedTriangles = renderer.submittedTriangles();
       buildOverlay(s, overlay);
       renderer.drawOverlay(s.scene, overlay, s.draw);
       if (gPending.png) snapshot(s, fb, "png");
