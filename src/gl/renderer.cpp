@@ -1,6 +1,7 @@
 // The OpenGL renderer: meshes with per-pixel or per-vertex shading, exact spheres as
 // ray-cast impostors, unlit overlays. Everything is uploaded once by setScene; a frame
-// only sets uniforms and draws.
+// only sets uniforms and draws (on a software rasteriser it also sends, for each large mesh,
+// the indices of the triangles that can give a pixel: screen_culling.h).
 
 #include "illum/gl/renderer.h"
 
