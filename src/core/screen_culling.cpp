@@ -32,7 +32,8 @@ using Range = tbb::blocked_range<std::size_t>;
 constexpr float kRound = 16.0f / 16777216.0f;
 // A window position known to within this is "sure" (snapping adds 1/512 more).
 constexpr float kSure = 1.0f / 128.0f;
-// How far beyond a triangle's bounding box a pixel centre must lie for it to be dropped.
+// How far outside a triangle (and its bounding box) every pixel centre must lie for it to be
+// dropped: the rounding above plus the rasteriser's snapping, with room to spare.
 constexpr float kMargin = 1.0f / 32.0f;
 constexpr std::size_t kChunk = 8192;      // triangles per task; kept in order chunk by chunk
 constexpr std::size_t kMaxChunks = 64;    // tasks per parallel pass (their counts on the stack)

@@ -361,6 +361,33 @@ TEST(GlCulling, CpuCullingWithTheEyeAmongTheTriangles) {
   EXPECT_GE(fractionWithin(b, to8bit(render(s, RenderOptions(200, 150))), 3), 0.99);
 }
 
+TEST(GlCulling, CpuCullingOfOneMeshDrawnTwiceInAFrame) {
+  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  gl::Renderer r;
+  const gl::Renderer::MeshHandle torus = r.uploadMesh(makeTorus(1.0f, 0.4f, 200));
+  const Material m(glm::vec3(0.4f, 0.5f, 0.9f), 0.1f, 0.6f, 0.5f, 0.7f);
+  const auto frame = [&](gl::CpuCulling c) {
+    gl::Framebuffer fb(200, 150);
+    fb.bind();
+    gl::DrawOptions d;
+    d.width = 200;
+    d.height = 150;
+    d.cpuCulling = c;
+    r.beginFrame(Scene{}, d);
+    glm::mat4 M(1.0f);
+    for (float x : {-1.2f, 1.2f}) {  // the second draw re-sends the indices the first one used
+      M[3] = glm::vec4(x, -x, 0.0f, 1.0f);
+      r.drawMesh(torus, m, M);
+    }
+    r.endFrame();
+    return to8bit(fb.read());
+  };
+  const Image8 a = frame(gl::CpuCulling::Never), b = frame(gl::CpuCulling::Always);
+  EXPECT_LT(r.submittedTriangles(), 2 * 80000u);
+  EXPECT_EQ(differingPixels(a, b), 0u);
+  r.releaseMesh(torus);
+}
+
 TEST(GlParity, SpheresCutByTheFarPlane) {
   // The far plane cuts through the sphere: the CPU renderer keeps the hits nearer than it,
   // and so must the impostor, whose proxy's back faces lie beyond the far plane.
