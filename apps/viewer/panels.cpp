@@ -15,7 +15,8 @@ void vec3Text(const char* label, glm::vec3 v) { ImGui::Text("%s (%.3f, %.3f, %.3
 void scenePanel(ViewState& s) {
   ImGui::Text("%s", s.scenePath.c_str());
   ImGui::TextDisabled("%.1f ms a frame (%.0f fps)", s.frameMs, s.frameMs > 0 ? 1000.0f / s.frameMs : 0.0f);
-  ImGui::TextDisabled("%zu triangles in %d meshes, %d drawn as solids", s.triangles, s.meshes, s.culledMeshes);
+  ImGui::TextDisabled("%zu triangles in %d mesh%s, %d drawn as solids", s.triangles, s.meshes,
+                      s.meshes == 1 ? "" : "es", s.culledMeshes);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("closed meshes seen from outside: their back faces are culled (same pixels)");
   if (s.submittedTriangles < s.triangles) {
