@@ -88,28 +88,34 @@ bool dropped(const ScreenCullScratch::Vertex& a, const ScreenCullScratch::Vertex
   // Pixel centres i + 0.5 with 0 ≤ i < W inside [x0 − margin, x1 + margin]: none → no fragment.
   const int i0 = std::max(ceilInt(x0 - kMargin - 0.5f), 0), i1 = std::min(floorInt(x1 + kMargin - 0.5f), width - 1);
   const int j0 = std::max(ceilInt(y0 - kMargin - 0.5f), 0), j1 = std::min(floorInt(y1 + kMargin - 0.5f), height - 1);
-  if (i0 > i1 || j0 > j1) return true;
   // The few pixel centres of a small triangle's box: dropped when none lies inside the
   // triangle widened by kMargin (each edge line moved out by that distance: E ≥ −margin·|e|,
   // compared squared). Slivers whose winding is uncertain are kept.
-  if ((i1 - i0 + 1) * (j1 - j0 + 1) > 16 || !(std::fabs(area2) > tolerance)) return false;
+  const bool sliver = !(std::fabs(area2) > tolerance);
   const float s = area2 > 0.0f ? 1.0f : -1.0f;  // oriented counter-clockwise: inside is E ≥ 0
   const float ex[3] = {s * (b.x - a.x), s * (c.x - b.x), s * (a.x - c.x)};
   const float ey[3] = {s * (b.y - a.y), s * (c.y - b.y), s * (a.y - c.y)};
   const float px[3] = {a.x, b.x, c.x}, py[3] = {a.y, b.y, c.y};
-  float slack2[3];
-  for (int k = 0; k < 3; ++k) slack2[k] = kMargin * kMargin * (ex[k] * ex[k] + ey[k] * ey[k]);
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const float x = static_cast<float>(i) + 0.5f, y = static_cast<float>(j) + 0.5f;
-      bool inside = true;
-      for (int k = 0; k < 3; ++k) {
-        const float e = ex[k] * (y - py[k]) - ey[k] * (x - px[k]);
-        inside = inside && (e >= 0.0f || e * e <= slack2[k]);
-      }
-      if (inside) return false;
+  const auto inside = [&](float x, float y) {
+    bool in = true;
+    for (int k = 0; k < 3; ++k) {
+      const float e = ex[k] * (y - py[k]) - ey[k] * (x - px[k]);
+      in = in & ((e >= 0.0f) | (e * e <= kMargin * kMargin * (ex[k] * ex[k] + ey[k] * ey[k])));
     }
-  return true;
+    return in;
+  };
+  const bool empty = (i0 > i1) | (j0 > j1);
+  if ((i1 > i0) | (j1 > j0)) {  // more than one centre (or an empty box, wide the other way)
+    if (empty) return true;
+    if ((i1 - i0 + 1) * (j1 - j0 + 1) > 16 || sliver) return false;
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        if (inside(static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f)) return false;
+    return true;
+  }
+  // No centre or one, the usual case where triangles are about a pixel: without branches,
+  // since whether a triangle holds its one centre is a coin toss no predictor learns.
+  return empty | (!sliver & !inside(static_cast<float>(i0) + 0.5f, static_cast<float>(j0) + 0.5f));
 }
 
 }  // namespace
