@@ -48,10 +48,11 @@ std::size_t cullTriangles(const std::vector<glm::vec3>& positions,
                           const std::vector<glm::uvec3>& triangles, const ScreenCullOptions& o,
                           ScreenCullScratch& scratch, glm::uvec3* kept);
 
-/// The first step of cullTriangles: where each vertex lands (parallel; allocates only
-/// when the mesh has more vertices than any before).
+/// The first step of cullTriangles: where vertices [begin, end) land (parallel; sizes the
+/// scratch for all of `positions`, allocating only when their number changed). Ranges let a
+/// caller classify the vertices of the next triangles while it draws the last ones.
 void classifyVertices(const std::vector<glm::vec3>& positions, const ScreenCullOptions& o,
-                      ScreenCullScratch& scratch);
+                      ScreenCullScratch& scratch, std::size_t begin, std::size_t end);
 
 /// The second step, for triangles [begin, end): writes those kept, in order, into
 /// kept[0, n) and returns n (kept must hold end − begin entries). Reads `scratch` only, so

@@ -121,7 +121,7 @@ bool dropped(const ScreenCullScratch::Vertex& a, const ScreenCullScratch::Vertex
 }  // namespace
 
 void classifyVertices(const std::vector<glm::vec3>& positions, const ScreenCullOptions& o,
-                      ScreenCullScratch& scratch) {
+                      ScreenCullScratch& scratch, std::size_t begin, std::size_t end) {
   const glm::mat4& A = o.clipFromObject;
   glm::mat4 absA = o.clipFromObjectAbs;
   bool zero = true;
@@ -131,8 +131,10 @@ void classifyVertices(const std::vector<glm::vec3>& positions, const ScreenCullO
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) absA[c][r] = std::fabs(A[c][r]);
   const float halfW = 0.5f * static_cast<float>(o.width), halfH = 0.5f * static_cast<float>(o.height);
-  scratch.vertices.resize(positions.size());
-  tbb::parallel_for(Range(0, positions.size(), 4096), [&](const Range& r) {
+  if (scratch.vertices.size() != positions.size()) scratch.vertices.resize(positions.size());
+  end = std::min(end, positions.size());
+  if (begin >= end) return;
+  tbb::parallel_for(Range(begin, end, 4096), [&](const Range& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const glm::vec4 p(positions[i], 1.0f);
       const glm::vec4 m = absA * glm::vec4(glm::abs(positions[i]), 1.0f);
@@ -183,7 +185,7 @@ std::size_t keepTriangles(const std::vector<glm::uvec3>& triangles, std::size_t 
 std::size_t cullTriangles(const std::vector<glm::vec3>& positions,
                           const std::vector<glm::uvec3>& triangles, const ScreenCullOptions& o,
                           ScreenCullScratch& scratch, glm::uvec3* kept) {
-  classifyVertices(positions, o, scratch);
+  classifyVertices(positions, o, scratch, 0, positions.size());
   return keepTriangles(triangles, 0, triangles.size(), o, scratch, kept);
 }
 

@@ -93,6 +93,7 @@ struct GpuMesh {
   std::vector<glm::uvec3> triangles;
   std::vector<glm::uvec3> kept;        // range r's triangles kept from kept[r·kCullRange]
   std::vector<std::size_t> rangeKept;  // how many each range kept
+  std::vector<std::size_t> rangeVertices;  // 1 + the largest vertex index of ranges 0..r
   ScreenCullScratch scratch;
   GLuint keptVao = 0, keptIbo = 0;
 
@@ -145,6 +146,7 @@ struct GpuMesh {
     triangles = {};
     kept = {};
     rangeKept = {};
+    rangeVertices = {};
     scratch = {};
   }
   // Draws the triangles that can give a pixel under `o` (culled on the CPU); returns how
@@ -154,6 +156,14 @@ struct GpuMesh {
     if (keptVao == 0) {  // first culled draw: the second index buffer, full size, once
       kept.resize(triangles.size());
       rangeKept.resize((triangles.size() + kCullRange - 1) / kCullRange);
+      rangeVertices.assign(rangeKept.size(), 0);
+      for (std::size_t t = 0; t < triangles.size(); ++t) {
+        const glm::uvec3 v = triangles[t];
+        std::size_t& top = rangeVertices[t / kCullRange];
+        top = std::max<std::size_t>(top, std::max(v.x, std::max(v.y, v.z)) + std::size_t{1});
+      }
+      for (std::size_t r = 1; r < rangeVertices.size(); ++r)
+        rangeVertices[r] = std::max(rangeVertices[r], rangeVertices[r - 1]);
       glGenVertexArrays(1, &keptVao);
       glGenBuffers(1, &keptIbo);
       glBindVertexArray(keptVao);
@@ -167,8 +177,11 @@ struct GpuMesh {
       glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                             reinterpret_cast<const void*>(3 * sizeof(float)));
     }
-    classifyVertices(positions, o, scratch);
+    // Range r needs the vertices below rangeVertices[r] (the largest index of ranges 0..r):
+    // each task classifies those the ranges before did not, then culls its triangles. Where a
+    // mesh's indices jump about, the first range classifies nearly all of them.
     const auto cull = [this, &o](std::size_t r) {
+      classifyVertices(positions, o, scratch, r ? rangeVertices[r - 1] : 0, rangeVertices[r]);
       rangeKept[r] = keepTriangles(triangles, r * kCullRange, (r + 1) * kCullRange, o, scratch,
                                    kept.data() + r * kCullRange);
     };
