@@ -199,19 +199,25 @@ TEST(GlErrors, ForcingAMissingPlatformIsAClearError) {
 
 namespace {
 
+// Draws a scene with options d into a d.width x d.height framebuffer and reads it back.
+Image drawOnce(gl::Renderer& r, const Scene& s, const gl::DrawOptions& d) {
+  gl::Framebuffer fb(d.width, d.height);
+  fb.bind();
+  r.draw(s, d);
+  return fb.read();
+}
+
 // Draws a scene with a renderer that finds solids, culling or not, and reads it back.
 Image drawWith(gl::Renderer& r, const Scene& s, int w, int h, bool cull, bool wireframe = false,
                int* culled = nullptr) {
-  gl::Framebuffer fb(w, h);
-  fb.bind();
   gl::DrawOptions d;
   d.width = w;
   d.height = h;
   d.cullSolids = cull;
   d.wireframe = wireframe;
-  r.draw(s, d);
+  const Image img = drawOnce(r, s, d);
   if (culled) *culled = r.culledDraws();
-  return fb.read();
+  return img;
 }
 
 std::size_t differingPixels(const Image8& a, const Image8& b) {
@@ -285,17 +291,15 @@ namespace {
 Image8 drawCpuCulled(gl::Renderer& r, const Scene& s, int w, int h, gl::CpuCulling c,
                      std::size_t* submitted = nullptr, gl::Shading shading = gl::Shading::PerPixel,
                      bool wireframe = false) {
-  gl::Framebuffer fb(w, h);
-  fb.bind();
   gl::DrawOptions d;
   d.width = w;
   d.height = h;
   d.cpuCulling = c;
   d.shading = shading;
   d.wireframe = wireframe;
-  r.draw(s, d);
+  const Image img = drawOnce(r, s, d);
   if (submitted) *submitted = r.submittedTriangles();
-  return to8bit(fb.read());
+  return to8bit(img);
 }
 
 std::size_t meshTriangles(const Scene& s) {

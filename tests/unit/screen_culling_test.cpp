@@ -99,7 +99,6 @@ Tally check(const std::vector<glm::vec3>& p, const std::vector<glm::uvec3>& tris
     }
     if (must) {
       ++tally.mustKeep;
-      const Projected q = project(o.clipFromObject, p, tris[t], o.width, o.height);
       EXPECT_TRUE(isKept[t]) << "triangle " << t << " covers a pixel centre but was dropped: (" << q.x[0]
                              << ", " << q.y[0] << "), (" << q.x[1] << ", " << q.y[1] << "), (" << q.x[2] << ", "
                              << q.y[2] << "), winding " << o.cullWinding;
