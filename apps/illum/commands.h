@@ -22,7 +22,13 @@ struct ImageArgs {
   std::string renderer = "cpu";  ///< cpu (alias rt) or gl
   std::string shading = "per-pixel";  ///< gl only: per-pixel or per-vertex
   int spp = 0;                        ///< samples per pixel; 0: the scene's
+  long long maxInputMiB = 256;        ///< largest scene file read (MiB)
+  long long maxMemoryMiB = 4096;      ///< memory a picture may take (MiB)
 };
+
+/// SIGINT, SIGTERM and SIGHUP remove unfinished outputs and exit with 130 at once, whatever
+/// the process is doing; SIGXFSZ is ignored (a write beyond RLIMIT_FSIZE fails with EFBIG).
+void installSignalHandlers();
 
 int render(const std::string& scenePath, const ImageArgs& args);
 int figure(const std::string& name, const ImageArgs& args);

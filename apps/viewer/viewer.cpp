@@ -31,10 +31,14 @@ namespace {
 constexpr int kPanelWidth = 380;
 constexpr float kLightStep = kLightKeyStep;  // libg3x's x/X y/Y z/Z step
 
+// What tells that a file changed: its modification time, size and inode together (an editor
+// that saves twice within the clock's tick, or replaces the file by a rename, still shows).
 long long mtimeOf(const std::string& path) {
   struct stat st;
   if (stat(path.c_str(), &st) != 0) return 0;
-  return static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;
+  const long long t = static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;
+  return t ^ (static_cast<long long>(st.st_size) * 0x9E3779B97F4A7C15LL) ^
+         (static_cast<long long>(st.st_ino) << 32);
 }
 
 ViewState* stateOf(GLFWwindow* w) { return static_cast<ViewState*>(glfwGetWindowUserPointer(w)); }
@@ -155,6 +159,7 @@ void reloadIfChanged(ViewState& s, Camera& fileCamera) {
     addOmissionNotes(s);
   } catch (const InputError& e) {
     s.loadError = e.what();  // keep showing the last good scene
+    std::fprintf(stderr, "illum: reload failed, the last good scene stays: %s\n", e.what());
   }
 }
 

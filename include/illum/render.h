@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 
 #include "illum/image.h"
 #include "illum/scene.h"
@@ -30,5 +31,20 @@ struct RenderOptions {
 
 /// Renders the scene into a linear float image (values unclamped).
 Image render(const Scene& scene, const RenderOptions& options = {});
+
+/// Renders the scene top to bottom in bands of `bandRows` rows and hands each band (the
+/// picture's full width, rows y0 .. y0 + band.height - 1) to `sink` as soon as it is done, so
+/// that memory holds one band, not the picture; the pixels are those of render(). The sink may
+/// keep (move) the band. A scene with overlays is rendered as one band (they need every
+/// pixel's depth).
+void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
+                 const std::function<void(Image& band, int y0)>& sink);
+
+/// Renders the scene into a PNG file as the rows are done, in bands of about 4 million pixels
+/// (memory of one band); `srgb` as in to8bit. The file appears complete or not at all
+/// (illum/output_file.h). Throws InputError (the scene, or the file cannot be written) and
+/// Interrupted.
+void renderPng(const Scene& scene, const RenderOptions& options, const std::string& path,
+               bool srgb = false);
 
 }  // namespace illum

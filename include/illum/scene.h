@@ -51,6 +51,9 @@ struct Scene {
   std::vector<Object> objects;
   std::vector<OverlayItem> overlays;  ///< unlit lines, arrows, points, axes (default none)
   RaytraceSettings raytrace;
+  /// The files the scene was read from: the scene file, its meshes and textures (default
+  /// none; loadScene fills it so that a command can refuse to overwrite its own input).
+  std::vector<std::string> sourceFiles;
 };
 
 }  // namespace illum

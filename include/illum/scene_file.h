@@ -1,16 +1,24 @@
 #pragma once
 // The JSON scene format (docs/scene-format.md), keeping the keys of SPEC §8.
 
+#include <cstddef>
 #include <string>
 
 #include "illum/scene.h"
 
 namespace illum {
 
-/// Loads a scene file. Mesh paths are relative to the file's folder. Throws InputError
-/// with `file:line:column: message` for malformed JSON, wrong types, unknown keys,
-/// out-of-range values and missing or unreadable mesh files.
-Scene loadScene(const std::string& path);
+/// The largest scene file read by default (256 MiB); loadScene's `maxBytes` raises it.
+constexpr std::size_t kDefaultMaxSceneBytes = std::size_t(256) << 20;
+
+/// Loads a scene file ("-": standard input). Mesh paths are relative to the file's folder.
+/// Only regular files, pipes and standard input are read, at most `maxBytes` bytes (default
+/// 256 MiB). Throws InputError with `file:line:column: message` for malformed JSON, wrong
+/// types, unknown keys, out-of-range values and missing or unreadable mesh files.
+Scene loadScene(const std::string& path, std::size_t maxBytes = kDefaultMaxSceneBytes);
+/// Reads a whole text input as loadScene does (regular file, pipe or "-", at most
+/// `maxBytes`); throws InputError naming the file.
+std::string readInputFile(const std::string& path, std::size_t maxBytes = kDefaultMaxSceneBytes);
 /// Parses a scene from JSON text; `name` is used in messages, `baseDir` for mesh paths.
 Scene parseScene(const std::string& text, const std::string& name = "<scene>",
                  const std::string& baseDir = ".");

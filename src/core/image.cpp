@@ -1,4 +1,4 @@
-// Image conversion and PNG output (stb_image_write), written atomically.
+// Image conversion and PNG / JPEG output, written atomically (illum/output_file.h).
 
 #include "illum/image.h"
 
@@ -15,6 +15,7 @@
 #include <stb_image_write.h>
 
 #include "illum/error.h"
+#include "illum/output_file.h"
 #include "png_writer.h"
 
 namespace illum {
@@ -32,15 +33,9 @@ float srgbEncode(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
-struct PngSink {  // an stb write callback target that remembers failures
-  std::FILE* file;
-  bool failed = false;
-};
-
-void writeCallback(void* ctx, void* data, int size) {
-  PngSink* sink = static_cast<PngSink*>(ctx);
-  const std::size_t n = static_cast<std::size_t>(size);
-  if (std::fwrite(data, 1, n, sink->file) != n) sink->failed = true;
+// stb_image_write's callback: appends to a string.
+void appendCallback(void* ctx, void* data, int size) {
+  static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
 }  // namespace
 
@@ -57,59 +52,21 @@ Image8 to8bit(const Image& img, bool srgb) {
   return out;
 }
 
-namespace {
-// Writes through `encode` into a temporary file beside `path`, then renames it: a reader never
-// sees half an image and a failure leaves an older file at `path` untouched.
-template <class Encode>
-void writeAtomically(const std::string& path, Encode encode) {
-  std::string tmpl = path + ".tmp-XXXXXX";
-  std::vector<char> buf(tmpl.begin(), tmpl.end());
-  buf.push_back('\0');
-  const int fd = mkstemp(buf.data());
-  if (fd < 0) throw InputError(path + ": cannot write file: " + std::strerror(errno));
-  const std::string tmp(buf.data());
-  std::FILE* f = fdopen(fd, "wb");
-  if (!f) {
-    ::close(fd);
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write file: " + std::strerror(errno));
-  }
-  PngSink sink{f};
-  const int ok = encode(&sink);
-  const bool bad = !ok || sink.failed;
-  if (std::fclose(f) != 0 || bad) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write file: " + (bad ? "write failed" : std::strerror(errno)));
-  }
-  ::chmod(tmp.c_str(), 0644);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write file: " + std::strerror(e));
-  }
-}
-}  // namespace
-
 void writeFileAtomically(const std::string& path, const std::string& bytes) {
-  writeAtomically(path, [&](PngSink* sink) {
-    writeCallback(sink, const_cast<char*>(bytes.data()), static_cast<int>(bytes.size()));
-    return 1;
-  });
+  OutputFile out(path);
+  out.write(bytes.data(), bytes.size());
+  out.commit();
 }
 
 void writePng(const Image8& img, const std::string& path) {
-  const std::string bytes = encodePng(img.rgb.data(), img.width, img.height);
-  writeAtomically(path, [&](PngSink* sink) {
-    writeCallback(sink, const_cast<char*>(bytes.data()), static_cast<int>(bytes.size()));
-    return 1;
-  });
+  writeFileAtomically(path, encodePng(img.rgb.data(), img.width, img.height));
 }
 
 void writeJpeg(const Image8& img, const std::string& path, int quality) {
-  writeAtomically(path, [&](PngSink* sink) {
-    return stbi_write_jpg_to_func(writeCallback, sink, img.width, img.height, 3, img.rgb.data(),
-                                  quality);
-  });
+  std::string bytes;
+  if (!stbi_write_jpg_to_func(appendCallback, &bytes, img.width, img.height, 3, img.rgb.data(), quality))
+    throw InputError(path + ": cannot write file: JPEG encoding failed");
+  writeFileAtomically(path, bytes);
 }
 
 Image8 readImage8(const std::string& path) {

@@ -5,11 +5,17 @@
 
 #include "illum/scene_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -40,6 +46,18 @@ constexpr float kPi = 3.14159265358979323846f;
 constexpr int kMaxRoundResolution = 4096;
 constexpr int kMaxGridResolution = 1024;
 constexpr int kMaxDepth = 1000;     // raytrace.depth
+// illum's numeric range (docs/scene-format.md, "Numbers"): every point of the scene in world
+// space within ±kMaxCoordinate, every length within [kMinLength, kMaxLength]. The renderers
+// compute in single precision (as OpenGL does) and Embree needs bounded, finite rays; inside
+// this range every picture is computed without overflow, underflow or lost precision.
+constexpr double kMaxCoordinate = 1e6;
+constexpr double kMinLength = 1e-6, kMaxLength = 1e6;
+constexpr double kMaxLightValue = 1e6;    // light and ambient colour channels
+constexpr double kMaxFar = 1e30;           // camera "far" (2·far·near stays finite in float)
+constexpr double kMinFovy = 1e-3, kMaxFovy = 179.0;  // degrees; tan(fovy/2) stays finite and positive
+constexpr double kMinIor = 1e-2, kMaxIor = 1e2;
+// Triangles of a whole scene (about 150 bytes each once rendered: 3 GB at the limit).
+constexpr std::size_t kMaxSceneTriangles = 20000000;
 constexpr int kMaxSamples = 65536;  // raytrace.samples
 
 // Shortest decimal form of a number, for messages ("1.5", "-2", "1e+300").
@@ -50,6 +68,16 @@ std::string num(double v) {
 }
 
 std::string quoted(const std::string& s) { return json::quote(s); }
+
+// A computed value for a message, to 6 significant digits ("1e-08", "1.00001e+06").
+std::string approx(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// Limits checked against values that went through float: a float rounding of the limit passes.
+constexpr double kSlack = 1e-6;
 
 std::string joinNames(const std::vector<const char*>& names) {
   std::string out;
@@ -82,7 +110,7 @@ class SceneReader {
     if (const Value* v = root.find("lights")) scene.lights = lights(*v);
     if (const Value* v = root.find("model")) scene.model = model(*v);
     if (const Value* v = root.find("background")) scene.background = color(*v, "background");
-    if (const Value* v = root.find("ambient")) scene.ambient = nonNegativeVec3(*v, "ambient");
+    if (const Value* v = root.find("ambient")) scene.ambient = lightColor(*v, "ambient");
     if (const Value* v = root.find("raytrace")) scene.raytrace = raytrace(*v);
     if (const Value* v = root.find("objects")) {
       expectArray(*v, "objects");
@@ -94,12 +122,15 @@ class SceneReader {
       for (std::size_t i = 0; i < v->items().size(); ++i)
         scene.overlays.push_back(overlay(v->items()[i], "overlays[" + std::to_string(i) + "]"));
     }
+    scene.sourceFiles = files_;
     return scene;
   }
 
  private:
   std::string name_;
   std::string baseDir_;
+  mutable std::vector<std::string> files_;  ///< textures and meshes read
+  mutable std::size_t triangles_ = 0;       ///< of the objects read so far
 
   [[noreturn]] void fail(Location loc, const std::string& message) const {
     throw InputError(json::formatLocation(name_, loc) + ": " + message);
@@ -154,11 +185,15 @@ class SceneReader {
     return static_cast<float>(d);
   }
 
-  float numberIn(const Value& v, const std::string& field, float lo, float hi) const {
+  // A number in [lo, hi] (checked before rounding to float); `why` names the rule if any.
+  float numberIn(const Value& v, const std::string& field, double lo, double hi,
+                 const char* why = nullptr) const {
     const float x = number(v, field);
-    if (!(x >= lo && x <= hi))
-      fail(v.location(), quoted(field) + " must be in [" + num(lo) + "," + num(hi) + "], got " +
-                             num(v.asNumber()));
+    const double d = v.asNumber();
+    if (!(d >= lo && d <= hi))
+      fail(v.location(), quoted(field) + " must be in [" + num(lo) + "," + num(hi) + "]" +
+                             (why ? std::string(" (") + why + ")" : std::string()) + ", got " +
+                             num(d));
     return x;
   }
 
@@ -227,6 +262,31 @@ class SceneReader {
     return c;
   }
 
+  // A point of the scene: each coordinate within ±kMaxCoordinate.
+  glm::vec3 point(const Value& v, const std::string& field) const {
+    vec3(v, field);
+    glm::vec3 p;
+    for (int i = 0; i < 3; ++i)
+      p[i] = numberIn(v.items()[i], field + "[" + std::to_string(i) + "]", -kMaxCoordinate,
+                      kMaxCoordinate, "illum's range of coordinates");
+    return p;
+  }
+
+  // A length (a radius, a size): within [kMinLength, kMaxLength].
+  float length(const Value& v, const std::string& field) const {
+    return numberIn(v, field, kMinLength, kMaxLength, "illum's range of lengths");
+  }
+
+  // A light colour: channels in [0, kMaxLightValue].
+  glm::vec3 lightColor(const Value& v, const std::string& field) const {
+    vec3(v, field);
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i)
+      c[i] = numberIn(v.items()[i], field + "[" + std::to_string(i) + "]", 0.0, kMaxLightValue,
+                      "illum's range of light values");
+    return c;
+  }
+
   // --- camera ----------------------------------------------------------------------------
 
   Camera camera(const Value& v) const {
@@ -234,7 +294,7 @@ class SceneReader {
     checkKeys(v, {"position", "target", "up", "fovy", "near", "far", "theta", "phi", "dist"},
               "\"camera\"");
     Camera cam;
-    if (const Value* t = v.find("target")) cam.target = vec3(*t, "target");
+    if (const Value* t = v.find("target")) cam.target = point(*t, "target");
     const Member* position = v.findMember("position");
     const Member* spherical = nullptr;
     for (const char* key : {"theta", "phi", "dist"})
@@ -251,26 +311,34 @@ class SceneReader {
             dist = 5.0f * std::sqrt(3.0f);
       if (const Value* x = v.find("theta")) theta = number(*x, "theta");
       if (const Value* x = v.find("phi")) phi = number(*x, "phi");
-      if (const Value* x = v.find("dist")) dist = positive(*x, "dist");
+      if (const Value* x = v.find("dist")) dist = length(*x, "dist");
       const glm::vec3 target = cam.target;
       cam = Camera::spherical(theta, phi, dist, target);
+      for (int i = 0; i < 3; ++i)
+        if (!(std::fabs(cam.position[i]) <= kMaxCoordinate))
+          fail(spherical->keyLocation,
+               "the camera at \"dist\" " + num(dist) + " from \"target\" lies outside illum's range (coordinates within ±1e6)");
     } else if (position) {
-      cam.position = vec3(position->value, "position");
+      cam.position = point(position->value, "position");
     }
     if (const Value* x = v.find("fovy")) {
       cam.fovy = number(*x, "fovy");
-      if (!(cam.fovy > 0.0f && cam.fovy < 180.0f))
-        fail(x->location(), "\"fovy\" must be in (0,180) degrees, got " + num(x->asNumber()));
+      if (!(cam.fovy >= kMinFovy && cam.fovy <= kMaxFovy))
+        fail(x->location(), "\"fovy\" must be in [0.001,179] degrees, got " + num(x->asNumber()));
     }
-    if (const Value* x = v.find("near")) cam.near = positive(*x, "near");
-    if (const Value* x = v.find("far")) cam.far = number(*x, "far");
+    if (const Value* x = v.find("near")) cam.near = length(*x, "near");
+    if (const Value* x = v.find("far")) cam.far = numberIn(*x, "far", -kMaxFar, kMaxFar);
     if (!(cam.far > cam.near)) {
       const Value* at = v.find("far") ? v.find("far") : v.find("near");
       fail(at->location(),
            "\"far\" (" + num(cam.far) + ") must be greater than \"near\" (" + num(cam.near) + ")");
     }
     const Value* up = v.find("up");
-    if (up) cam.up = nonZeroVec3(*up, "up");
+    if (up) {
+      // Normalised in double, so that a tiny (even denormal) up vector keeps its direction.
+      const glm::dvec3 u(nonZeroVec3(*up, "up"));
+      cam.up = glm::vec3(u / glm::length(u));
+    }
     const glm::vec3 view = cam.target - cam.position;
     if (glm::length(view) < 1e-6f) {
       const Value* at = position ? &position->value : v.find("target");
@@ -295,17 +363,23 @@ class SceneReader {
       checkKeys(l, {"position", "ambient", "diffuse", "specular", "intensity", "radius", "samples"},
                 "a light");
       PointLight light;
-      if (const Value* x = l.find("position")) light.position = vec3(*x, "position");
-      if (const Value* x = l.find("ambient")) light.ambient = nonNegativeVec3(*x, "ambient");
-      if (const Value* x = l.find("diffuse")) light.diffuse = nonNegativeVec3(*x, "diffuse");
-      if (const Value* x = l.find("specular")) light.specular = nonNegativeVec3(*x, "specular");
+      if (const Value* x = l.find("position")) light.position = point(*x, "position");
+      if (const Value* x = l.find("ambient")) light.ambient = lightColor(*x, "ambient");
+      if (const Value* x = l.find("diffuse")) light.diffuse = lightColor(*x, "diffuse");
+      if (const Value* x = l.find("specular")) light.specular = lightColor(*x, "specular");
       if (const Value* x = l.find("intensity")) {
-        const float k = nonNegative(*x, "intensity");
+        const float k = numberIn(*x, "intensity", 0.0, kMaxLightValue, "illum's range of light values");
         light.ambient *= k;
         light.diffuse *= k;
         light.specular *= k;
+        for (const glm::vec3& c : {light.ambient, light.diffuse, light.specular})
+          for (int ch = 0; ch < 3; ++ch)
+            if (!(c[ch] <= kMaxLightValue))
+              fail(x->location(), "\"intensity\" " + num(k) +
+                                      " makes a light colour channel exceed 1e6 (illum's range)");
       }
-      if (const Value* x = l.find("radius")) light.radius = nonNegative(*x, "radius");
+      if (const Value* x = l.find("radius"))
+        light.radius = numberIn(*x, "radius", 0.0, kMaxLength, "illum's range of lengths");
       if (const Value* x = l.find("samples")) light.samples = integer(*x, "samples", 1, kMaxSamples);
       out.push_back(light);
     }
@@ -325,21 +399,21 @@ class SceneReader {
     if (t == "line" || t == "arrow") {
       checkKeys(v, {"type", "from", "to", "color"}, "a " + t + " overlay");
       it.kind = t == "line" ? OverlayItem::Kind::Line : OverlayItem::Kind::Arrow;
-      if (const Value* x = v.find("from")) it.from = vec3(*x, "from");
+      if (const Value* x = v.find("from")) it.from = point(*x, "from");
       const Value* to = v.find("to");
       if (!to) fail(v.location(), "a " + t + " overlay needs \"to\"");
-      it.to = vec3(*to, "to");
+      it.to = point(*to, "to");
     } else if (t == "point") {
       checkKeys(v, {"type", "position", "color"}, "a point overlay");
       it.kind = OverlayItem::Kind::Point;
       const Value* p = v.find("position");
       if (!p) fail(v.location(), "a point overlay needs \"position\"");
-      it.from = vec3(*p, "position");
+      it.from = point(*p, "position");
     } else if (t == "axes") {
       checkKeys(v, {"type", "origin", "length"}, "an axes overlay");
       it.kind = OverlayItem::Kind::Axes;
-      if (const Value* x = v.find("origin")) it.from = vec3(*x, "origin");
-      if (const Value* x = v.find("length")) it.length = positive(*x, "length");
+      if (const Value* x = v.find("origin")) it.from = point(*x, "origin");
+      if (const Value* x = v.find("length")) it.length = length(*x, "length");
     } else {
       fail(type->location(), "unknown overlay type " + quoted(t) + "; expected one of: line, arrow, point, axes");
     }
@@ -392,9 +466,10 @@ class SceneReader {
       if (image) m.bump = imageTexture(*image, "image");
       else {
         m.bump.kind = Texture::Kind::Waves;
-        m.bump.scale = positive(*waves, "waves");
+        m.bump.scale = length(*waves, "waves");
       }
-      if (const Value* k = x->find("scale")) m.bumpScale = number(*k, "scale");
+      if (const Value* k = x->find("scale"))
+        m.bumpScale = numberIn(*k, "scale", -kMaxLength, kMaxLength);
     }
     if (const Value* x = v.find("normal_map")) m.normalMap = imageTexture(*x, "normal_map");
     if (const Value* x = v.find("ambi")) m.ambi = numberIn(*x, "ambi", 0.0f, 1.0f);
@@ -406,7 +481,8 @@ class SceneReader {
       m.reflection = numberIn(*x, "reflection", 0.0f, 1.0f);
     if (const Value* x = v.find("transparency"))
       m.transparency = numberIn(*x, "transparency", 0.0f, 1.0f);
-    if (const Value* x = v.find("ior")) m.ior = positive(*x, "ior");
+    if (const Value* x = v.find("ior"))
+      m.ior = numberIn(*x, "ior", kMinIor, kMaxIor);
     if (const Value* x = v.find("fresnel")) m.fresnel = boolean(*x, "fresnel");
     return m;
   }
@@ -443,7 +519,7 @@ class SceneReader {
       return matrix(mx->value);
     }
     glm::mat4 t(1.0f), r(1.0f), s(1.0f);
-    if (const Value* x = v.find("translate")) t = translation(vec3(*x, "translate"));
+    if (const Value* x = v.find("translate")) t = translation(point(*x, "translate"));
     if (const Value* x = v.find("rotate")) r = rotate(*x);
     if (const Value* x = v.find("scale")) s = scale(*x);
     return t * r * s;
@@ -486,6 +562,10 @@ class SceneReader {
     }
     if (s.x == 0.0f || s.y == 0.0f || s.z == 0.0f)
       fail(v.location(), "\"scale\" must not be zero (in any component)");
+    for (int i = 0; i < 3; ++i)
+      if (!(std::fabs(s[i]) >= static_cast<float>(kMinLength) && std::fabs(s[i]) <= static_cast<float>(kMaxLength)))
+        fail(v.location(), "\"scale\" factors must be within [1e-06, 1e+06] in magnitude "
+                           "(illum's range of lengths), got " + num(s[i]));
     return scaling(s);
   }
 
@@ -541,10 +621,10 @@ class SceneReader {
     if (const Value* x = v.find("transform")) placement = transform(*x);
 
     glm::vec3 center(0.0f);
-    if (const Value* x = v.find("center")) center = vec3(*x, "center");
+    if (const Value* x = v.find("center")) center = point(*x, "center");
     const auto get = [&](const char* key, float fallback) {
       const Value* x = v.find(key);
-      return x ? positive(*x, key) : fallback;
+      return x ? length(*x, key) : fallback;
     };
     const bool round = shape != "cube" && shape != "plane";
     const int defaultResolution = round ? 32 : 1;
@@ -555,6 +635,8 @@ class SceneReader {
                                : defaultResolution;
     obj.kind = Object::Kind::Mesh;
     obj.worldFromObject = placement * translation(center);
+    checkPlacement(v, obj.worldFromObject);
+    reserveTriangles(v, resolutionValue, estimatedTriangles(shape, resolution, resolutionValue));
 
     if (shape == "sphere") {
       const float radius = get("radius", 1.0f);
@@ -589,8 +671,78 @@ class SceneReader {
       const Value* file = v.find("file");
       if (!file) fail(v.location(), "a mesh object needs a \"file\"");
       obj.mesh = meshFile(*file);
+      reserveTriangles(v, nullptr, obj.mesh.triangles.size());
     }
+    checkWorldBounds(v, obj);
     return obj;
+  }
+
+  // Upper bounds of the triangles a primitive is tessellated into (primitives.cpp).
+  static std::size_t estimatedTriangles(const std::string& shape, int res, const Value* given) {
+    const std::size_t r = static_cast<std::size_t>(res);
+    if (shape == "sphere") return given ? 2 * r * (r / 2 + 1) : 0;
+    if (shape == "torus") return 2 * r * (r / 2 + 1);
+    if (shape == "cube") return 12 * r * r;
+    if (shape == "plane") return 2 * r * r;
+    if (shape == "cylinder" || shape == "cone") return 8 * r;
+    return 0;  // mesh files are counted once read
+  }
+
+  // Keeps the scene within kMaxSceneTriangles, so that a typo cannot exhaust the memory.
+  void reserveTriangles(const Value& v, const Value* at, std::size_t n) const {
+    triangles_ += n;
+    if (triangles_ > kMaxSceneTriangles)
+      fail(at ? at->location() : v.location(),
+           "the scene would have " + std::to_string(triangles_) +
+               " triangles, more than illum's limit of 20000000 (lower the \"resolution\")");
+  }
+
+  // An object's placement must keep its axes within illum's lengths and not flatten it (the
+  // normal matrix, its inverse transpose, must stay finite in single precision).
+  void checkPlacement(const Value& object, const glm::mat4& m) const {
+    const Value* t = object.find("transform");
+    const Value& v = t ? *t : object;
+    const glm::dmat3 a{glm::mat3(m)};
+    double product = 1.0;
+    for (int c = 0; c < 3; ++c) {
+      const double n = glm::length(a[c]);
+      if (!(n >= kMinLength * (1 - kSlack) && n <= kMaxLength * (1 + kSlack)))
+        fail(v.location(), "the object's placement scales an axis by " + approx(n) +
+                               "; illum's range of lengths is [1e-06, 1e+06]");
+      product *= n;
+    }
+    const double flatness = std::fabs(glm::determinant(a)) / product;
+    if (!(flatness >= 1e-6))
+      fail(v.location(), "the object's \"transform\" flattens it (its 3x3 part is singular)");
+  }
+
+  // Every point of the object in world space within ±kMaxCoordinate, and the object not
+  // smaller than kMinLength (Embree cannot build a tree over vanishing boxes).
+  void checkWorldBounds(const Value& v, const Object& obj) const {
+    glm::dvec3 lo(-1.0), hi(1.0);  // the unit sphere of an exact sphere
+    if (obj.kind == Object::Kind::Mesh) {
+      if (obj.mesh.positions.empty()) return;
+      glm::vec3 l, h;
+      obj.mesh.bounds(l, h);
+      lo = glm::dvec3(l);
+      hi = glm::dvec3(h);
+    }
+    const glm::dmat4 m(obj.worldFromObject);
+    glm::dvec3 wlo(std::numeric_limits<double>::infinity()), whi(-wlo);
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+      const glm::dvec3 w(m * glm::dvec4(p, 1.0));
+      wlo = glm::min(wlo, w);
+      whi = glm::max(whi, w);
+    }
+    for (int i = 0; i < 3; ++i)
+      if (!(std::fabs(wlo[i]) <= kMaxCoordinate * (1 + kSlack) && std::fabs(whi[i]) <= kMaxCoordinate * (1 + kSlack)))
+        fail(v.location(), "the object reaches " + approx(std::fabs(wlo[i]) > std::fabs(whi[i]) ? wlo[i] : whi[i]) +
+                               " in world space; illum's range is coordinates within ±1e6");
+    const double extent = std::max({whi.x - wlo.x, whi.y - wlo.y, whi.z - wlo.z});
+    if (!(extent >= kMinLength * (1 - kSlack)))
+      fail(v.location(), "the object is " + approx(extent) +
+                             " across in world space; illum's smallest length is 1e-06");
   }
 
   // --- textures --------------------------------------------------------------------------
@@ -605,6 +757,7 @@ class SceneReader {
     const std::string& file = string(v, field);
     if (file.empty()) fail(v.location(), quoted(field) + " must not be empty");
     try {
+      files_.push_back(resolve(file));
       return loadImageTexture(resolve(file));
     } catch (const InputError& e) {
       std::string reason = e.what();
@@ -626,7 +779,7 @@ class SceneReader {
     checkKeys(*c, {"scale", "colors"}, "\"checker\"");
     Texture t;
     t.kind = Texture::Kind::Checker;
-    if (const Value* x = c->find("scale")) t.scale = positive(*x, "scale");
+    if (const Value* x = c->find("scale")) t.scale = length(*x, "scale");
     if (const Value* x = c->find("colors")) {
       expectArray(*x, "colors");
       if (x->items().size() != 2) fail(x->location(), "\"colors\" must be an array of 2 colours");
@@ -643,6 +796,7 @@ class SceneReader {
     const std::string resolved =
         given.is_absolute() ? file : (std::filesystem::path(baseDir_) / given).string();
     try {
+      files_.push_back(resolved);
       return loadMesh(resolved);
     } catch (const InputError& e) {
       // loadMesh says `resolved: reason`; keep the reason only.
@@ -661,19 +815,72 @@ Scene parseScene(const std::string& text, const std::string& name, const std::st
   return SceneReader(name, baseDir.empty() ? "." : baseDir).read(root);
 }
 
-Scene loadScene(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError(path + ": cannot read file: " + std::strerror(errno));
+namespace {
+std::string megabytes(std::size_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f MiB", static_cast<double>(bytes) / (1 << 20));
+  return buf;
+}
+}  // namespace
+
+std::string readInputFile(const std::string& path, std::size_t maxBytes) {
+  const bool stdinput = path == "-";
+  const std::string name = stdinput ? "<stdin>" : path;
+  const auto tooLarge = [&] {
+    return InputError(name + ": larger than the limit of " + megabytes(maxBytes) +
+                      " (--max-input-size raises it)");
+  };
+  int fd = STDIN_FILENO;
+  if (!stdinput) {
+    fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) throw InputError(path + ": cannot read file: " + std::strerror(errno));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    if (!stdinput) ::close(fd);
+    throw InputError(name + ": cannot read file: " + std::strerror(err));
+  }
+  // Regular files, pipes and standard input only: a device such as /dev/zero never ends.
+  if (!stdinput && !S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path + ": not a regular file" +
+                     (S_ISDIR(st.st_mode) ? std::string(" (a folder)") : std::string()) +
+                     "; expected a scene file, or - for standard input");
+  }
+  if (!stdinput) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > maxBytes) {
+    if (!stdinput) ::close(fd);
+    throw tooLarge();
+  }
   std::string text;
   std::array<char, 65536> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) text.append(buf.data(), n);
-  const bool failed = std::ferror(f) != 0;
-  const int err = errno;
-  std::fclose(f);
-  if (failed) throw InputError(path + ": cannot read file: " + std::strerror(err));
-  std::string baseDir = std::filesystem::path(path).parent_path().string();
-  return parseScene(text, path, baseDir.empty() ? "." : baseDir);
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      if (!stdinput) ::close(fd);
+      throw InputError(name + ": cannot read file: " + std::strerror(err));
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > maxBytes) {
+      if (!stdinput) ::close(fd);
+      throw tooLarge();
+    }
+    text.append(buf.data(), static_cast<std::size_t>(n));
+  }
+  if (!stdinput) ::close(fd);
+  return text;
+}
+
+Scene loadScene(const std::string& path, std::size_t maxBytes) {
+  const std::string text = readInputFile(path, maxBytes);
+  const bool stdinput = path == "-";
+  std::string baseDir = stdinput ? "." : std::filesystem::path(path).parent_path().string();
+  Scene scene = parseScene(text, stdinput ? "<stdin>" : path, baseDir.empty() ? "." : baseDir);
+  if (!stdinput) scene.sourceFiles.insert(scene.sourceFiles.begin(), path);
+  return scene;
 }
 
 }  // namespace illum

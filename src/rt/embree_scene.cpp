@@ -80,6 +80,23 @@ MeshGeom worldMesh(const Mesh& mesh, const glm::mat4& M, unsigned object) {
   return g;
 }
 
+// Whether Embree accepts the ray: finite, with an origin within its range (|x| <= 1.8e18;
+// beyond, its kernels assert). The scene reader keeps scenes far inside this range; the
+// check makes any ray that still strays outside (from a NaN in shading, say) a miss.
+bool usable(const Ray& r) {
+  constexpr float kEmbreeLarge = 1e18f;
+  for (int i = 0; i < 3; ++i)
+    if (!(std::fabs(r.origin[i]) <= kEmbreeLarge) || !(std::fabs(r.direction[i]) <= kEmbreeLarge))
+      return false;
+  return true;
+}
+
+bool finiteBox(glm::vec3 lo, glm::vec3 hi) {
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i]) || !(lo[i] <= hi[i])) return false;
+  return true;
+}
+
 // Ray k of a packet of N, in the sphere's object space (double precision).
 void objectRay(const SphereGeom& s, RTCRayN* ray, unsigned N, unsigned k, glm::dvec3& oo, glm::dvec3& od) {
   const glm::dvec3 o(RTCRayN_org_x(ray, N, k), RTCRayN_org_y(ray, N, k), RTCRayN_org_z(ray, N, k));
@@ -113,9 +130,13 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
       glm::vec3 ext;
       for (int r = 0; r < 3; ++r)
         ext[r] = std::sqrt(M[0][r] * M[0][r] + M[1][r] * M[1][r] + M[2][r] * M[2][r]);
-      s.boundsLo = c - ext * 1.0001f;
-      s.boundsHi = c + ext * 1.0001f;
+      // Padded by a little more than float rounding of the centre, so that a box never
+      // vanishes (Embree's builder asserts on boxes of no size).
+      const glm::vec3 pad = ext * 1e-4f + 1e-7f * (glm::abs(c) + 1.0f);
+      s.boundsLo = c - ext - pad;
+      s.boundsHi = c + ext + pad;
       s.object = i;
+      if (!finiteBox(s.boundsLo, s.boundsHi)) continue;  // refused by the scene reader; never traced
       spheres_.push_back(s);
       continue;
     }
@@ -278,6 +299,7 @@ void EmbreeScene::intersect8(const Ray* rays, const float* tnear, const float* t
     const Ray& r = rays[k];
     rh.ray.org_x[k] = r.origin.x; rh.ray.org_y[k] = r.origin.y; rh.ray.org_z[k] = r.origin.z;
     rh.ray.dir_x[k] = r.direction.x; rh.ray.dir_y[k] = r.direction.y; rh.ray.dir_z[k] = r.direction.z;
+    if (!usable(r) || std::isnan(tnear[k]) || std::isnan(tfar[k])) v[k] = 0;
     rh.ray.tnear[k] = tnear[k];
     rh.ray.tfar[k] = tfar[k];
     rh.ray.time[k] = 0.0f;
@@ -289,7 +311,7 @@ void EmbreeScene::intersect8(const Ray* rays, const float* tnear, const float* t
   }
   rtcIntersect8(v, scene_, &ctx, &rh);
   for (int k = 0; k < 8; ++k) {
-    found[k] = valid[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    found[k] = v[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
     if (!found[k]) continue;
     RTCRayHit one;
     one.ray.org_x = rh.ray.org_x[k]; one.ray.org_y = rh.ray.org_y[k]; one.ray.org_z = rh.ray.org_z[k];
@@ -304,6 +326,7 @@ void EmbreeScene::intersect8(const Ray* rays, const float* tnear, const float* t
 }
 
 bool EmbreeScene::occluded(const Ray& ray, float tnear, float tfar) const {
+  if (!usable(ray) || std::isnan(tnear) || std::isnan(tfar)) return false;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r;
@@ -320,6 +343,7 @@ bool EmbreeScene::occluded(const Ray& ray, float tnear, float tfar) const {
 }
 
 bool EmbreeScene::intersect(const Ray& ray, float tnear, float tfar, SurfaceHit& hit) const {
+  if (!usable(ray) || std::isnan(tnear) || std::isnan(tfar)) return false;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;

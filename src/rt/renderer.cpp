@@ -11,6 +11,7 @@
 #include <atomic>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <glm/geometric.hpp>
 
 #include "embree_scene.h"
@@ -25,22 +26,30 @@ namespace {
 
 constexpr int kTile = 16;
 constexpr int kMaxLightsOnStack = 64;  // more lights fall back to a heap buffer
+// Mirror and refraction rays traced for one sample at most. A tree where every hit both
+// reflects and refracts doubles at each level: 4096 rays hold every tree of depth <= 11 whole
+// (the default depth is 5), and keep depth 1000 between two glass panes from running for ever.
+// Beyond it a branch contributes nothing (docs/raytracing.md).
+constexpr int kMaxSecondaryRays = 4096;
 
 struct Frame {
   const Scene& scene;
   const rt::EmbreeScene& embree;
   ShadingContext ctx;
   glm::vec3 forward;
-  int width, height;
-  std::vector<float>* depth;  ///< eye-space depth per pixel, for overlays (or nullptr)
+  int width, height;          ///< of the whole picture
+  int y0 = 0;                 ///< first row of the band being rendered (img and depth hold the band)
+  std::vector<float>* depth;  ///< eye-space depth per pixel of the band, for overlays (or nullptr)
   bool whitted;               ///< shadows or mirrors or refraction somewhere in the scene
   int samples;                ///< per pixel
 };
 
 // A small deterministic generator (PCG-style hash), seeded per pixel and sample so that an
 // image depends only on the scene and raytrace.seed, not on the thread schedule.
+// It also carries the sample's budget of secondary rays (kMaxSecondaryRays).
 struct Rng {
   std::uint64_t state;
+  int raysLeft = kMaxSecondaryRays;
   Rng(std::uint64_t pixel, std::uint64_t sample, std::uint64_t seed)
       : state((pixel * 0x9E3779B97F4A7C15ull) ^ (sample * 0xBF58476D1CE4E5B9ull) ^ (seed * 0x94D049BB133111EBull)) {
     next();
@@ -170,11 +179,13 @@ glm::vec3 shadeHit(const Frame& f, const Ray& ray, const rt::SurfaceHit& hit, in
     kr += kt * R;
     kt *= 1.0f - R;
   }
-  if (kr > 0.0f) {
+  if (kr > 0.0f && rng.raysLeft > 0) {
+    --rng.raysLeft;
     const Ray r{rt::leaveSurface(hit.position, hit.geometricNormal, mirror), mirror};
     color += kr * traceRay(f, r, depth + 1, rng);
   }
-  if (kt > 0.0f) {
+  if (kt > 0.0f && rng.raysLeft > 0) {
+    --rng.raysLeft;
     const Ray r{rt::leaveSurface(hit.position, hit.geometricNormal, refracted), refracted};
     color += kt * traceRay(f, r, depth + 1, rng);
   }
@@ -220,9 +231,9 @@ void shadeSpan(const Frame& f, Image& img, int i0, int n, int j) {
   for (int k = 0; k < n; ++k) {
     const std::size_t pixel = static_cast<std::size_t>(j) * f.width + i0 + k;
     Rng rng(pixel, 0, f.scene.raytrace.seed);
-    img.at(i0 + k, j) = found[k] ? shadeHit(f, rays[k], hits[k], 0, rng) : f.scene.background;
+    img.at(i0 + k, j - f.y0) = found[k] ? shadeHit(f, rays[k], hits[k], 0, rng) : f.scene.background;
     if (f.depth)
-      (*f.depth)[pixel] = found[k] ? hits[k].t * glm::dot(rays[k].direction, f.forward)
+      (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] = found[k] ? hits[k].t * glm::dot(rays[k].direction, f.forward)
                                    : std::numeric_limits<float>::infinity();
   }
 }
@@ -246,13 +257,13 @@ void shadeSupersampled(const Frame& f, Image& img, int i, int j) {
       c = shadeHit(f, ray, hit, 0, rng);
     sum += glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
   }
-  img.at(i, j) = sum / static_cast<float>(n);
+  img.at(i, j - f.y0) = sum / static_cast<float>(n);
   if (f.depth) {  // overlays are depth-tested against the surface seen at the pixel centre
     Ray ray;
     float tnear = 0, tfar = 0;
     rt::SurfaceHit hit;
     const bool ok = primaryRay(f, i + 0.5f, j + 0.5f, ray, tnear, tfar) && f.embree.intersect(ray, tnear, tfar, hit);
-    (*f.depth)[pixel] = ok ? hit.t * glm::dot(ray.direction, f.forward) : std::numeric_limits<float>::infinity();
+    (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] = ok ? hit.t * glm::dot(ray.direction, f.forward) : std::numeric_limits<float>::infinity();
   }
 }
 
@@ -266,30 +277,41 @@ bool needsWhitted(const Scene& s) {
 
 }  // namespace
 
-Image render(const Scene& scene, const RenderOptions& options) {
+void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
+                 const std::function<void(Image& band, int y0)>& sink) {
   if (options.width <= 0 || options.height <= 0)
     throw InputError("image size must be positive, got " + std::to_string(options.width) + "x" +
                      std::to_string(options.height));
-  const rt::EmbreeScene embree(scene);
-  std::vector<float> depth;
-  if (!scene.overlays.empty()) depth.resize(static_cast<std::size_t>(options.width) * options.height);
   const int samples = options.samples.value_or(scene.raytrace.samples);
   if (samples < 1 || samples > 65536)
     throw InputError("samples per pixel must be in [1, 65536], got " + std::to_string(samples));
-  Frame f{scene, embree, {}, scene.camera.forward(), options.width, options.height,
+  // Overlays are drawn over the whole picture at the end (they need the depth of every pixel).
+  if (!scene.overlays.empty() || bandRows <= 0) bandRows = options.height;
+  bandRows = std::min(bandRows, options.height);
+  const rt::EmbreeScene embree(scene);
+  std::vector<float> depth;
+  Frame f{scene, embree, {}, scene.camera.forward(), options.width, options.height, 0,
           scene.overlays.empty() ? nullptr : &depth, needsWhitted(scene), samples};
   f.ctx.model = options.model.value_or(scene.model);
   f.ctx.components = options.components;
   f.ctx.sceneAmbient = scene.ambient;
   f.ctx.infiniteViewer = -f.forward;  // OpenGL's V = (0,0,1) in eye space, in world space
 
-  Image img(options.width, options.height);
   const int tilesX = (options.width + kTile - 1) / kTile;
-  const int tilesY = (options.height + kTile - 1) / kTile;
-  const std::size_t tiles = static_cast<std::size_t>(tilesX) * tilesY;
+  const auto tileRows = [](int rows) { return (rows + kTile - 1) / kTile; };
+  std::size_t totalTiles = 0;
+  for (int y0 = 0; y0 < options.height; y0 += bandRows)
+    totalTiles += static_cast<std::size_t>(tilesX) * tileRows(std::min(bandRows, options.height - y0));
   std::atomic<bool> cancelled{false};
-  {
-    rt::Progress progress(tiles, options.progress);
+  rt::Progress progress(totalTiles, options.progress);
+  Image img;
+  for (int y0 = 0; y0 < options.height; y0 += bandRows) {
+    const int rows = std::min(bandRows, options.height - y0);
+    if (img.height != rows || img.pixels.size() != static_cast<std::size_t>(options.width) * rows)
+      img = Image(options.width, rows);  // (the sink may have moved the last band away)
+    if (f.depth) depth.assign(static_cast<std::size_t>(options.width) * rows, 0.0f);
+    f.y0 = y0;
+    const std::size_t tiles = static_cast<std::size_t>(tilesX) * tileRows(rows);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t t = r.begin(); t != r.end(); ++t) {
@@ -299,9 +321,9 @@ Image render(const Scene& scene, const RenderOptions& options) {
                             return;
                           }
                           const int tx = static_cast<int>(t % tilesX) * kTile;
-                          const int ty = static_cast<int>(t / tilesX) * kTile;
+                          const int ty = y0 + static_cast<int>(t / tilesX) * kTile;
                           const int x1 = std::min(tx + kTile, options.width);
-                          const int y1 = std::min(ty + kTile, options.height);
+                          const int y1 = std::min(ty + kTile, y0 + rows);
                           for (int j = ty; j < y1; ++j) {
                             if (f.samples > 1) {
                               for (int i = tx; i < x1; ++i) shadeSupersampled(f, img, i, j);
@@ -313,11 +335,17 @@ Image render(const Scene& scene, const RenderOptions& options) {
                           progress.advance();
                         }
                       });
+    if (cancelled) throw Interrupted();
+    if (!scene.overlays.empty())
+      rt::rasterizeOverlay(img, depth, scene.camera, overlayGeometry(scene.overlays));
+    sink(img, y0);
   }
-  if (cancelled) throw Interrupted();
-  if (!scene.overlays.empty())
-    rt::rasterizeOverlay(img, depth, scene.camera, overlayGeometry(scene.overlays));
-  return img;
+}
+
+Image render(const Scene& scene, const RenderOptions& options) {
+  Image out;
+  renderBands(scene, options, options.height, [&out](Image& band, int) { out = std::move(band); });
+  return out;
 }
 
 }  // namespace illum

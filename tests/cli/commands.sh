@@ -24,10 +24,10 @@ for c in render figure decompose; do "$illum" $c --help >/dev/null; check "$c --
 "$illum" render "$src/scenes/sphere.json" -o small.png --width 64 --height 48 --model opengl --components ambient,diffuse; check "render options" 0 $?
 [ "$(png_size small.png)" = "64x48" ] || { echo "FAIL: --width/--height"; fail=1; }
 
-"$illum" render "$src/scenes/sphere.json" -o bad.png --model gouraud 2>err.txt; check "bad model" 1 $?
+"$illum" render "$src/scenes/sphere.json" -o bad.png --model gouraud 2>err.txt; check "bad model" 2 $?
 grep -q "course, opengl, phong, blinn-phong" err.txt || { echo "FAIL: bad model lists the valid ones"; fail=1; }
-"$illum" render "$src/scenes/sphere.json" -o bad.png --components ambient,glow 2>err.txt; check "bad component" 1 $?
-"$illum" render "$src/scenes/sphere.json" -o bad.png --width 0 2>err.txt; check "zero width" 1 $?
+"$illum" render "$src/scenes/sphere.json" -o bad.png --components ambient,glow 2>err.txt; check "bad component" 2 $?
+"$illum" render "$src/scenes/sphere.json" -o bad.png --width 0 2>err.txt; check "zero width" 2 $?
 [ "$(wc -l <err.txt)" = 1 ] || { echo "FAIL: one-line error"; cat err.txt; fail=1; }
 "$illum" render missing.json -o bad.png 2>err.txt; check "missing scene" 1 $?
 grep -q "missing.json" err.txt || { echo "FAIL: error names the file"; fail=1; }
@@ -37,7 +37,7 @@ grep -q "missing.json" err.txt || { echo "FAIL: error names the file"; fail=1; }
 "$illum" figure shine -o shine.png; check "figure shine" 0 $?
 [ "$(png_size shine.png)" = "1600x600" ] || { echo "FAIL: shine figure size"; fail=1; }
 "$illum" figure falloff -o falloff.png --width 300 --height 200; check "figure falloff" 0 $?
-"$illum" figure sunset -o x.png 2>/dev/null; check "unknown figure" 1 $?
+"$illum" figure sunset -o x.png 2>/dev/null; check "unknown figure" 2 $?
 "$illum" decompose "$src/scenes/sphere.json" -o dec.png --width 100 --height 80; check "decompose" 0 $?
 [ "$(png_size dec.png)" = "400x80" ] || { echo "FAIL: decompose is four panels side by side"; fail=1; }
 

@@ -84,6 +84,12 @@ JSON
 viewer=$!
 for i in $(seq 300); do wid=$(xdotool search --name "illum view - live" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
 sleep 1
+# Saved half-written: the viewer says why and keeps the last good scene.
+printf '{"lights": [{"position": [9, 9' > live.json
+sleep 2
+grep -q "reload failed, the last good scene stays: live.json:1:" live.log \
+  && echo "ok: a half-written scene file is refused with its place, the last good scene stays" \
+  || { echo "FAIL: no reload error for a half-written file"; cat live.log; fail=1; }
 cat > live.json <<'JSON'
 {"lights": [{"position": [1, 2, 3]}], "objects": [{"shape": "sphere"}]}
 JSON

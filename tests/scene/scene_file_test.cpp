@@ -457,13 +457,13 @@ TEST(SceneFileErrors, OutOfRange) {
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"color": [1, 2, 0]}}]})", 1,
                      60, "\"color[1]\" must be in [0,1], got 2");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "material": {"ior": 0}}]})", 1, 54,
-                     "\"ior\" must be > 0, got 0");
+                     "\"ior\" must be in [0.01,100], got 0");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "sphere", "radius": 0}]})", 1, 44,
-                     "\"radius\" must be > 0, got 0");
+                     "\"radius\" must be in [1e-06,1e+06] (illum's range of lengths), got 0");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "size": -1}]})", 1, 40,
-                     "\"size\" must be > 0, got -1");
+                     "\"size\" must be in [1e-06,1e+06] (illum's range of lengths), got -1");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cylinder", "height": 0}]})", 1, 46,
-                     "\"height\" must be > 0");
+                     "\"height\" must be in [1e-06,1e+06]");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "major": 1, "minor": 1}]})", 1, 54,
                      "\"minor\" (1) must be smaller than \"major\" (1)");
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "torus", "major": 0.2}]})", 1, 42,
@@ -479,21 +479,21 @@ TEST(SceneFileErrors, OutOfRange) {
   EXPECT_SCENE_ERROR(R"({"objects": [{"shape": "cube", "resolution": 5000}]})", 1, 46,
                      "\"resolution\" must be in [1,1024]");
   EXPECT_SCENE_ERROR(R"({"camera": {"fovy": 180}})", 1, 21,
-                     "\"fovy\" must be in (0,180) degrees, got 180");
-  EXPECT_SCENE_ERROR(R"({"camera": {"fovy": 0}})", 1, 21, "\"fovy\" must be in (0,180)");
-  EXPECT_SCENE_ERROR(R"({"camera": {"near": 0}})", 1, 21, "\"near\" must be > 0, got 0");
+                     "\"fovy\" must be in [0.001,179] degrees, got 180");
+  EXPECT_SCENE_ERROR(R"({"camera": {"fovy": 0}})", 1, 21, "\"fovy\" must be in [0.001,179]");
+  EXPECT_SCENE_ERROR(R"({"camera": {"near": 0}})", 1, 21, "\"near\" must be in [1e-06,1e+06] (illum's range of lengths), got 0");
   EXPECT_SCENE_ERROR(R"({"camera": {"near": 2, "far": 1}})", 1, 31,
                      "\"far\" (1) must be greater than \"near\" (2)");
   EXPECT_SCENE_ERROR(R"({"camera": {"near": 200}})", 1, 21,
                      "\"far\" (100) must be greater than \"near\" (200)");
-  EXPECT_SCENE_ERROR(R"({"camera": {"dist": 0}})", 1, 21, "\"dist\" must be > 0, got 0");
+  EXPECT_SCENE_ERROR(R"({"camera": {"dist": 0}})", 1, 21, "\"dist\" must be in [1e-06,1e+06] (illum's range of lengths), got 0");
   EXPECT_SCENE_ERROR(R"({"lights": [{"intensity": -1}]})", 1, 27,
-                     "\"intensity\" must be >= 0, got -1");
+                     "\"intensity\" must be in [0,1e+06] (illum's range of light values), got -1");
   EXPECT_SCENE_ERROR(R"({"lights": [{"diffuse": [1, -1, 1]}]})", 1, 29,
-                     "\"diffuse[1]\" must be >= 0, got -1");
+                     "\"diffuse[1]\" must be in [0,1e+06] (illum's range of light values), got -1");
   EXPECT_SCENE_ERROR(R"({"background": [0, 0, 1.5]})", 1, 23,
                      "\"background[2]\" must be in [0,1], got 1.5");
-  EXPECT_SCENE_ERROR(R"({"ambient": [-1, 0, 0]})", 1, 14, "\"ambient[0]\" must be >= 0, got -1");
+  EXPECT_SCENE_ERROR(R"({"ambient": [-1, 0, 0]})", 1, 14, "\"ambient[0]\" must be in [0,1e+06] (illum's range of light values), got -1");
   EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": -1}})", 1, 24,
                      "\"depth\" must be in [0,1000], got -1");
   EXPECT_SCENE_ERROR(R"({"raytrace": {"samples": 0}})", 1, 26,
@@ -616,7 +616,7 @@ TEST(SceneFileErrors, LoadScene) {
     loadScene(tmpDir());
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(tmpDir() + ": cannot read file: ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(tmpDir() + ": not a regular file (a folder)", 0), 0u) << e.what();
   }
   // Messages are named by the path as given.
   const std::string bad = tmpDir() + "/bad.json";
@@ -625,7 +625,7 @@ TEST(SceneFileErrors, LoadScene) {
     loadScene(bad);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), bad + ":2:45: \"radius\" must be > 0, got -1");
+    EXPECT_EQ(std::string(e.what()), bad + ":2:45: \"radius\" must be in [1e-06,1e+06] (illum's range of lengths), got -1");
   }
 }
 
