@@ -1,7 +1,8 @@
 #pragma once
 // Drawing unlit overlays into a CPU-rendered image the way OpenGL rasterises GL_LINES and
 // GL_POINTS (one fragment per column or row along the major axis; square points), with a
-// depth test against the surfaces' eye-space depth.
+// depth test against the surfaces' eye-space depth. Overlays are clipped to the view first
+// (in double), so that any finite coordinates draw in a time bounded by the image's size.
 
 #include <vector>
 
