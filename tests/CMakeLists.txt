@@ -46,7 +46,7 @@ foreach(script ${ILLUM_CLI_TESTS})
            COMMAND bash ${script} $<TARGET_FILE:illum> ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/test-tmp/cli-${name})
   # The scripts whose processes create GL contexts (see ILLUM_GL_TEST_PROPERTIES).
-  if(name STREQUAL "viewer" OR name STREQUAL "examples" OR name MATCHES "^(g3x|gl)")
+  if(name STREQUAL "viewer" OR name STREQUAL "examples" OR name MATCHES "^(g3x|gl|faults|hostile)")
     set_tests_properties(cli.${name} PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
   else()
     set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
