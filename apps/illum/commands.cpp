@@ -91,8 +91,6 @@ Scene load(const std::string& path, const ImageArgs& a) {
 // The CPU renderer's picture, written as it is rendered (illum::renderPng): a poster of
 // 32768 x 32768 needs one band of memory, not 13 GB.
 void renderStreaming(const Scene& scene, const RenderOptions& o, const ImageArgs& a) {
-  // Overlays make the picture one band (they need every pixel's depth): 19 bytes a pixel.
-  checkMemory(a, scene.overlays.empty() ? 0.0 : 19.0, "a picture with overlays");
   renderPng(scene, o, a.output, a.srgb);
   wrote(a, a.width, a.height);
 }

@@ -35,8 +35,7 @@ Image render(const Scene& scene, const RenderOptions& options = {});
 /// Renders the scene top to bottom in bands of `bandRows` rows and hands each band (the
 /// picture's full width, rows y0 .. y0 + band.height - 1) to `sink` as soon as it is done, so
 /// that memory holds one band, not the picture; the pixels are those of render(). The sink may
-/// keep (move) the band. A scene with overlays is rendered as one band (they need every
-/// pixel's depth).
+/// keep (move) the band.
 void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
                  const std::function<void(Image& band, int y0)>& sink);
 

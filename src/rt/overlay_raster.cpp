@@ -162,8 +162,16 @@ int clampToInt(float v, int lo, int hi) {
   return static_cast<int>(v);
 }
 
-void plot(Image& img, const std::vector<float>& depth, const OverlayGeometry& o, int x, int y,
-          float z, glm::vec3 color) {
+// The rows of the picture that `img` holds: rows [y0, y0 + img.height) of a picture `height`
+// rows high (all of it, unless the renderer works in bands).
+struct Rows {
+  int y0, height;
+};
+
+void plot(Image& img, const std::vector<float>& depth, const OverlayGeometry& o, const Rows& rows,
+          int x, int y, float z, glm::vec3 color) {
+  y -= rows.y0;
+  if (y < 0 || y >= img.height) return;  // another band's row
   const std::size_t k = static_cast<std::size_t>(y) * img.width + x;
   if (!o.onTop && z > depth[k]) return;  // GL_LEQUAL against the surface
   img.pixels[k] = color;
@@ -173,16 +181,21 @@ void plot(Image& img, const std::vector<float>& depth, const OverlayGeometry& o,
 // pixel centre along the major axis in [start, end), on the row or column the line crosses
 // there; the depth is interpolated as 1/z, which is linear in screen space.
 void drawSegment(Image& img, const std::vector<float>& depth, const OverlayGeometry& o,
-                 const ScreenPoint& p, const ScreenPoint& q, glm::vec3 color) {
+                 const Rows& rows, const ScreenPoint& p, const ScreenPoint& q, glm::vec3 color) {
   const float dx = q.x - p.x, dy = q.y - p.y;
   const bool xMajor = std::abs(dx) >= std::abs(dy);
   const float len = xMajor ? dx : dy;
   if (!(len != 0.0f)) return;
-  const int major = xMajor ? img.width : img.height, minorSize = xMajor ? img.height : img.width;
+  const int major = xMajor ? img.width : rows.height, minorSize = xMajor ? rows.height : img.width;
   const float a0 = xMajor ? p.x : p.y, a1 = xMajor ? q.x : q.y;
-  // Pixel centres i + 0.5 in [min, max) along the major axis, within the image.
-  const int first = clampToInt(std::ceil(std::min(a0, a1) - 0.5f), 0, major);
-  const int last = clampToInt(std::ceil(std::max(a0, a1) - 0.5f), 0, major) - 1;
+  // Pixel centres i + 0.5 in [min, max) along the major axis, within the image (and, for a
+  // line along the rows, within the band).
+  int first = clampToInt(std::ceil(std::min(a0, a1) - 0.5f), 0, major);
+  int last = clampToInt(std::ceil(std::max(a0, a1) - 0.5f), 0, major) - 1;
+  if (!xMajor) {
+    first = std::max(first, rows.y0);
+    last = std::min(last, rows.y0 + img.height - 1);
+  }
   for (int i = first; i <= last; ++i) {
     const float t = (i + 0.5f - a0) / len;
     if (t < 0.0f || t > 1.0f) continue;
@@ -191,15 +204,15 @@ void drawSegment(Image& img, const std::vector<float>& depth, const OverlayGeome
     const int m = static_cast<int>(std::floor(minor));
     const float z = 1.0f / ((1.0f - t) / p.depth + t / q.depth);
     if (xMajor)
-      plot(img, depth, o, i, m, z, color);
+      plot(img, depth, o, rows, i, m, z, color);
     else
-      plot(img, depth, o, m, i, z, color);
+      plot(img, depth, o, rows, m, i, z, color);
   }
 }
 
 // A segment a-b clipped to the frustum and drawn.
 void drawLine(Image& img, const std::vector<float>& depth, const OverlayGeometry& o,
-              const FloatView& fv, const ClipView& cv, glm::vec3 a, glm::vec3 b, glm::vec3 color) {
+              const Rows& rows, const FloatView& fv, const ClipView& cv, glm::vec3 a, glm::vec3 b, glm::vec3 color) {
   ClipSegment l;
   if (!clipSegment(cv, a, b, l)) return;
   const double s0 = l.s0, s1 = l.s1;
@@ -212,13 +225,13 @@ void drawLine(Image& img, const std::vector<float>& depth, const OverlayGeometry
       floatSegment(fv, static_cast<float>(cv.near), static_cast<float>(cv.far), a, b, fp, fq) &&
       agrees(fp, p) && agrees(fq, q))
     p = fp, q = fq;
-  drawSegment(img, depth, o, p, q, color);
+  drawSegment(img, depth, o, rows, p, q, color);
 }
 
 // A square point of side pointSize: the pixel centres inside it (x + 0.5 in [x - h, x + h)),
 // within the image. Points outside [near, far] are not drawn.
 void drawPoint(Image& img, const std::vector<float>& depth, const OverlayGeometry& o,
-               const FloatView& fv, const ClipView& cv, const OverlayVertex& pt) {
+               const Rows& rows, const FloatView& fv, const ClipView& cv, const OverlayVertex& pt) {
   const ClipPoint c = cv.clip(pt.position);
   if (!finite(c)) return;
   ScreenPoint p = cv.screen(c);
@@ -228,32 +241,34 @@ void drawPoint(Image& img, const std::vector<float>& depth, const OverlayGeometr
     return;  // (screen() took a w below near as near)
   if (!(p.depth >= cv.near && p.depth <= cv.far)) return;
   const float h = 0.5f * o.pointSize;
-  if (!(p.x + h >= 0.0f && p.x - h <= img.width && p.y + h >= 0.0f && p.y - h <= img.height))
+  if (!(p.x + h >= 0.0f && p.x - h <= img.width && p.y + h >= 0.0f && p.y - h <= rows.height))
     return;  // the square does not touch the image
   const int x0 = clampToInt(std::ceil(p.x - h - 0.5f), 0, img.width);
-  const int y0 = clampToInt(std::ceil(p.y - h - 0.5f), 0, img.height);
-  for (int y = y0; y < img.height && y + 0.5f < p.y + h; ++y)
+  const int y0 = std::max(clampToInt(std::ceil(p.y - h - 0.5f), 0, rows.height), rows.y0);
+  const int y1 = std::min(rows.height, rows.y0 + img.height);
+  for (int y = y0; y < y1 && y + 0.5f < p.y + h; ++y)
     for (int x = x0; x < img.width && x + 0.5f < p.x + h; ++x)
-      plot(img, depth, o, x, y, p.depth, pt.color);
+      plot(img, depth, o, rows, x, y, p.depth, pt.color);
 }
 
 }  // namespace
 
 void rasterizeOverlay(Image& img, const std::vector<float>& depth, const Camera& camera,
-                      const OverlayGeometry& o) {
+                      const OverlayGeometry& o, int pictureHeight, int y0) {
+  const Rows rows{y0, pictureHeight > 0 ? pictureHeight : img.height};
   FloatView fv;
   camera.basis(fv.r, fv.u, fv.f);
   fv.eye = camera.position;
   fv.tanHalf = std::tan(glm::radians(camera.fovy) * 0.5f);
   fv.W = img.width;
-  fv.H = img.height;
+  fv.H = rows.height;
   fv.aspect = static_cast<float>(fv.W) / fv.H;
 
   ClipView cv;
   cv.r = fv.r, cv.u = fv.u, cv.f = fv.f, cv.eye = fv.eye;
   cv.tanHalf = std::tan(glm::radians(static_cast<double>(camera.fovy)) * 0.5);
   cv.W = img.width;
-  cv.H = img.height;
+  cv.H = rows.height;
   cv.aspect = static_cast<double>(cv.W) / cv.H;
   cv.near = std::max(static_cast<double>(camera.near), std::numeric_limits<double>::min());
   cv.far = camera.far;
@@ -262,8 +277,8 @@ void rasterizeOverlay(Image& img, const std::vector<float>& depth, const Camera&
   cv.ky = 1.0 + 2.0 * kGuardBandPx / cv.H;
 
   for (std::size_t s = 0; s + 1 < o.lines.size(); s += 2)
-    drawLine(img, depth, o, fv, cv, o.lines[s].position, o.lines[s + 1].position, o.lines[s].color);
-  for (const OverlayVertex& pt : o.points) drawPoint(img, depth, o, fv, cv, pt);
+    drawLine(img, depth, o, rows, fv, cv, o.lines[s].position, o.lines[s + 1].position, o.lines[s].color);
+  for (const OverlayVertex& pt : o.points) drawPoint(img, depth, o, rows, fv, cv, pt);
 }
 
 }  // namespace illum::rt

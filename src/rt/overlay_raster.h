@@ -12,8 +12,10 @@
 
 namespace illum::rt {
 
-/// `depth[j*W+i]` is the eye-space depth of pixel (i,j)'s surface (infinity for none).
+/// `depth[j*W+i]` is the eye-space depth of pixel (i,j)'s surface (infinity for none). When
+/// the renderer works in bands, `img` and `depth` hold rows [y0, y0 + img.height) of a picture
+/// `pictureHeight` rows high (default: img is the whole picture).
 void rasterizeOverlay(Image& img, const std::vector<float>& depth, const Camera& camera,
-                      const OverlayGeometry& overlay);
+                      const OverlayGeometry& overlay, int pictureHeight = -1, int y0 = 0);
 
 }  // namespace illum::rt

@@ -285,8 +285,7 @@ void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
   const int samples = options.samples.value_or(scene.raytrace.samples);
   if (samples < 1 || samples > 65536)
     throw InputError("samples per pixel must be in [1, 65536], got " + std::to_string(samples));
-  // Overlays are drawn over the whole picture at the end (they need the depth of every pixel).
-  if (!scene.overlays.empty() || bandRows <= 0) bandRows = options.height;
+  if (bandRows <= 0) bandRows = options.height;
   bandRows = std::min(bandRows, options.height);
   const rt::EmbreeScene embree(scene);
   std::vector<float> depth;
@@ -303,6 +302,7 @@ void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
   for (int y0 = 0; y0 < options.height; y0 += bandRows)
     totalTiles += static_cast<std::size_t>(tilesX) * tileRows(std::min(bandRows, options.height - y0));
   std::atomic<bool> cancelled{false};
+  const OverlayGeometry overlays = overlayGeometry(scene.overlays);
   rt::Progress progress(totalTiles, options.progress);
   Image img;
   for (int y0 = 0; y0 < options.height; y0 += bandRows) {
@@ -336,8 +336,9 @@ void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
                         }
                       });
     if (cancelled) throw Interrupted();
-    if (!scene.overlays.empty())
-      rt::rasterizeOverlay(img, depth, scene.camera, overlayGeometry(scene.overlays));
+    // Overlays over the band, depth-tested against its surfaces (they are clipped to the
+    // picture first, so each band costs at most a pass along every line).
+    if (!scene.overlays.empty()) rt::rasterizeOverlay(img, depth, scene.camera, overlays, options.height, y0);
     sink(img, y0);
   }
 }

@@ -163,9 +163,14 @@ TEST(PngEncoder, RowsGivenInAnyBandsGiveTheSamePicture) {
 }
 
 TEST(RenderBands, BandsGiveThePixelsOfTheWholePicture) {
+  // Overlays too: lines along rows and columns crossing the bands, points on their edges,
+  // depth-tested against the sphere.
   const Scene scene = parseScene(R"({"raytrace": {"shadows": true},
     "objects": [{"shape": "sphere", "material": {"reflection": 0.3}},
-                {"shape": "plane", "center": [0, 0, -1], "material": {"color": [0.2, 0.6, 0.2]}}]})");
+                {"shape": "plane", "center": [0, 0, -1], "material": {"color": [0.2, 0.6, 0.2]}}],
+    "overlays": [{"type": "axes", "length": 2}, {"type": "line", "from": [-3, 3, 0], "to": [3, -3, 2]},
+                 {"type": "arrow", "from": [0, 0, -1], "to": [0, 0, 3]},
+                 {"type": "point", "position": [0.3, -0.2, 1.1]}, {"type": "point", "position": [1, 1, -1]}]})");
   RenderOptions o(67, 53);
   const Image whole = render(scene, o);
   Image joined(67, 53);
