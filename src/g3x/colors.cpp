@@ -2,6 +2,7 @@
 // include/g3x/g3x_colors.h).
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "g3x/g3x_colors.h"
@@ -38,6 +39,8 @@ G3Xcolor hsvToRgb(float h, float s, float v, float a) {
 // rising channel x·v, the falling one v - x·v (libg3x's g3x_ColorMapHSV360_va and variants).
 G3Xcolor ramp(float h, float v, float a, float (*mod)(float)) {
   if (!std::isfinite(h)) h = 0.f;
+  // Beyond ±1e9 every sector is the last one anyway; the clamp keeps (int)h defined.
+  h = std::clamp(h, -1e9f, 1e9f);
   const int k = static_cast<int>(h);
   float x = (h - k) * (h - k);
   if (mod) x = mod(x);

@@ -36,6 +36,15 @@ CosSin lut(long long idx) {
   return table[static_cast<std::size_t>(i)];
 }
 
+
+// The table index of |angle| in half degrees: the truncation, taken modulo 720 in double
+// first (floor(x) mod 720 = floor(fmod(x, 720)) for x >= 0), so that a huge angle (1e19) is not
+// converted to an integer out of range; NaN and infinities give index 0.
+long long halfDegrees(double halfDegreesValue) {
+  const double x = std::fmod(std::fabs(halfDegreesValue), 720.0);
+  return std::isfinite(x) ? static_cast<long long>(x) : 0;
+}
+
 }  // namespace
 
 extern "C" {
@@ -146,14 +155,14 @@ bool g3x_InitTrigonometric(void) { return true; }
 double g3x_Idxcos(int idx) { return lut(idx).c; }
 double g3x_Idxsin(int idx) { return lut(idx).s; }
 
-double g3x_Radcos(double rad) { return lut(static_cast<long long>(std::fabs(rad) * kHalfDegreesPerRadian)).c; }
+double g3x_Radcos(double rad) { return lut(halfDegrees(rad * kHalfDegreesPerRadian)).c; }
 double g3x_Radsin(double rad) {
-  return (rad < 0.0 ? -1.0 : 1.0) * lut(static_cast<long long>(std::fabs(rad) * kHalfDegreesPerRadian)).s;
+  return (rad < 0.0 ? -1.0 : 1.0) * lut(halfDegrees(rad * kHalfDegreesPerRadian)).s;
 }
 
-double g3x_Degcos(double deg) { return lut(static_cast<long long>(std::fabs(deg) * 2.0)).c; }
+double g3x_Degcos(double deg) { return lut(halfDegrees(deg * 2.0)).c; }
 double g3x_Degsin(double deg) {
-  return (deg < 0.0 ? -1.0 : 1.0) * lut(static_cast<long long>(std::fabs(deg) * 2.0)).s;
+  return (deg < 0.0 ? -1.0 : 1.0) * lut(halfDegrees(deg * 2.0)).s;
 }
 
 void g3x_Vertex3dv(G3Xpoint P) { glVertex3d(P.x, P.y, P.z); }
