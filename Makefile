@@ -64,3 +64,19 @@ install: build
 
 clean:
 	rm -rf $(BUILD) build-asan out
+
+# --- fuzzing (tests/fuzz/README.md) ---------------------------------------------------------
+# make fuzz: libFuzzer harnesses built by clang-14 with ASan + UBSan in build-fuzz/, each run
+# for FUZZ_SECONDS (default 600); crashes go to build-fuzz/crashes/<harness>/, the summary to
+# build-fuzz/fuzz-summary.txt; fails when any harness found a crash, hang, OOM or leak.
+# FUZZ_HARNESSES picks some; FUZZ_KEEP_GOING=1 restarts a harness after a finding.
+FUZZ_PACKAGES = clang-14 libfuzzer-14-dev
+FUZZ_SECONDS ?= 600
+FUZZ_HARNESSES ?= fuzz_scene fuzz_scene_gen fuzz_scene_gl fuzz_mesh fuzz_image fuzz_g3x
+
+.PHONY: fuzz
+fuzz: deps
+	@$(MAKE) --no-print-directory deps PACKAGES="$(FUZZ_PACKAGES)"
+	@CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -C cmake/fuzz.cmake >/dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target $(FUZZ_HARNESSES)
+	@bash tests/fuzz/run.sh build-fuzz $(FUZZ_SECONDS) $(FUZZ_HARNESSES)

@@ -61,3 +61,7 @@ add_test(NAME g3x.cmake_build_runs_headless
          COMMAND ${CMAKE_COMMAND} -E env G3X_SNAPSHOT=${CMAKE_BINARY_DIR}/test-tmp/g3x-cmake.png
                  $<TARGET_FILE:g3x_sphere_cmake>)
 set_tests_properties(g3x.cmake_build_runs_headless PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
+
+# Fuzzing: the regression replays of tests/fuzz/regressions/ (one ctest per harness) and, with
+# -DILLUM_FUZZ=ON (`make fuzz`), the libFuzzer harnesses. See tests/fuzz/README.md.
+add_subdirectory(fuzz)
