@@ -53,6 +53,9 @@ foreach(script ${ILLUM_CLI_TESTS})
   endif()
 endforeach()
 
+# The hostile-input and fault scripts run hundreds of processes (slow under the sanitizers).
+set_tests_properties(cli.faults cli.hostile PROPERTIES TIMEOUT 900)
+
 # A libg3x program built the CMake way (target_link_libraries(prog illum::g3x)), run headless.
 add_executable(g3x_sphere_cmake ${CMAKE_CURRENT_SOURCE_DIR}/g3x/programs/sphere.c)
 set_target_properties(g3x_sphere_cmake PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "illum/error.h"
 #include "illum/model.h"
+#include "illum/output_file.h"
 #include "viewer/viewer.h"
 
 namespace {
@@ -157,6 +158,11 @@ int main(int argc, char** argv) {
     return illum::app::figure(figureName, figureArgs);
   }
   if (view->parsed()) {
+    if (!viewArgs.screenshot.empty() && illum::sameFile(viewArgs.screenshot, viewArgs.scenePath)) {
+      std::fprintf(stderr, "illum: --screenshot %s is the scene file itself; choose another name\n",
+                   viewArgs.screenshot.c_str());
+      return 2;
+    }
     if (!viewArgs.screenshot.empty() && viewArgs.frames == 0) viewArgs.frames = 1;
     return illum::viewer::run(viewArgs);
   }

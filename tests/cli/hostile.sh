@@ -53,6 +53,7 @@ expect "-o the scene itself" 2 '-o scene.json is the scene file itself' -- "$ill
 ln -sf scene.json alias.png
 expect "-o a link to the scene" 2 'is the scene file itself' -- "$illum" render scene.json -o alias.png "${small[@]}"
 expect "decompose -o the scene" 2 'is the scene file itself' -- "$illum" decompose scene.json -o scene.json "${small[@]}"
+expect "view --screenshot the scene" 2 'is the scene file itself' -- "$illum" view scene.json --screenshot scene.json
 cmp -s scene.json scene.orig && echo "ok: the scene is untouched" || { echo "FAIL: the scene file was changed"; fail=1; }
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > tri.obj; cp tri.obj tri.orig
 echo '{"objects": [{"shape": "mesh", "file": "tri.obj"}]}' > withmesh.json
