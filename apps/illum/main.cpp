@@ -122,7 +122,12 @@ int main(int argc, char** argv) {
   illum::app::installSignalHandlers();
   // An unknown command names itself and lists the known ones (CLI11 would only say that a
   // subcommand is required).
-  if (argc > 1 && argv[1][0] != '-') {
+  if (argc < 2) {
+    std::fprintf(stderr, "illum: a command is required: render, figure, decompose or view "
+                         "(illum --help)\n");
+    return 2;
+  }
+  if (argv[1][0] != '-') {
     bool known = false;
     for (const std::string& c : kCommands) known = known || c == argv[1];
     if (!known) {
