@@ -1,20 +1,28 @@
 // libg3x's PNM images (include/g3x/g3x_pnm.h): our own reader and writer of the Netpbm formats
 // P1-P6 (netpbm.sourceforge.net/doc/pnm.html), and any other format through illum's image
-// reader (stb_image).
+// reader (illum::readImageFile, stb_image). The readers check the header (size at most
+// illum::kMaxImageSide a side, maximum value) and the data's length before allocating, and
+// refuse truncated or bad data with a message naming the file (and the line, in ASCII data).
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <map>
+#include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "g3x/g3x_pnm.h"
 #include "illum/error.h"
 #include "illum/image.h"
+#include "illum/texture.h"
 
 namespace {
 
@@ -40,25 +48,135 @@ bool isKept(const G3Xpnm* img) {
   return false;
 }
 
-// The next header number of a PNM file, comments (# to the end of the line) skipped.
-bool number(std::FILE* f, long& v) {
-  int c = std::fgetc(f);
-  while (c != EOF) {
-    if (c == '#') {
-      while (c != EOF && c != '\n') c = std::fgetc(f);
-    } else if (!std::isspace(c)) {
-      break;
+// Opens a file to read, a regular one only: a device (/dev/zero) or a FIFO would be read
+// without end or waited on. `size` is its size in bytes.
+std::FILE* openRegular(const std::string& path, std::uint64_t& size) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0)
+    throw illum::InputError(path + ": cannot open (" + std::strerror(errno) + ")");
+  if (!S_ISREG(st.st_mode)) throw illum::InputError(path + ": cannot open (not a regular file)");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw illum::InputError(path + ": cannot open (" + std::strerror(errno) + ")");
+  size = static_cast<std::uint64_t>(st.st_size);
+  return f;
+}
+
+// The pixel values of an ASCII PNM (P1 to P3), one at a time, lines counted for messages.
+class AsciiPixels {
+ public:
+  AsciiPixels(std::FILE* f, const std::string& path, const illum::PnmHeader& h)
+      : f_(f), path_(path), max_(h.maxValue), line_(h.dataLine), bits_(h.kind == '1') {}
+
+  // The next value; false at the end of the file. A value above the maximum, or anything
+  // but digits, blanks and comments, is an error.
+  bool next(uchar& v) {
+    int c = get();
+    while (c == '#' || std::isspace(c)) {
+      if (c == '#')
+        while (c != EOF && c != '\n') c = get();
+      c = get();
     }
-    c = std::fgetc(f);
+    if (c == EOF) return false;
+    if (bits_) {  // one digit a pixel, spaces optional; 0 / 1 kept as they are (libg3x)
+      if (c != '0' && c != '1') fail("expected 0 or 1, got " + shown(c));
+      v = static_cast<uchar>(c - '0');
+      return true;
+    }
+    if (!std::isdigit(c)) fail("expected a pixel value (0 to " + std::to_string(max_) + "), got " + shown(c));
+    const int at = line_;
+    long value = 0;
+    for (; c != EOF && std::isdigit(c); c = get()) value = value > 1000000 ? value : 10 * value + (c - '0');
+    if (c != EOF && c != '#' && !std::isspace(c))
+      fail("expected a pixel value (0 to " + std::to_string(max_) + "), got " + shown(c));
+    if (c == '#') std::ungetc(c, f_);  // the comment is skipped by the next call
+    if (value > max_)
+      throw illum::InputError(path_ + ":" + std::to_string(at) + ": value " + std::to_string(value) +
+                              " is above the maximum value " + std::to_string(max_));
+    v = static_cast<uchar>(value);
+    return true;
   }
-  if (c == EOF || !std::isdigit(c)) return false;
-  v = 0;
-  while (c != EOF && std::isdigit(c)) {
-    v = 10 * v + (c - '0');
-    if (v > 1 << 28) return false;
-    c = std::fgetc(f);
+
+ private:
+  int get() {
+    const int c = std::fgetc(f_);
+    if (c == '\n') ++line_;
+    return c;
   }
-  return true;  // the single whitespace after the number is consumed, as the format says
+  static std::string shown(int c) {
+    if (std::isprint(c)) return std::string("'") + static_cast<char>(c) + "'";
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "byte 0x%02X", c & 0xff);
+    return hex;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw illum::InputError(path_ + ":" + std::to_string(line_) + ": " + what);
+  }
+
+  std::FILE* f_;
+  const std::string& path_;
+  int max_;
+  int line_;
+  bool bits_;
+};
+
+// The pixels of a PNM file after its header, `layer` bytes a pixel, rows top first; P4's bits
+// as 0 / 255 (1, black, is 255 in libg3x). Throws InputError for truncated or bad data.
+std::vector<uchar> readPixels(std::FILE* f, const std::string& path, const illum::PnmHeader& h,
+                              int layer) {
+  std::vector<uchar> px(static_cast<std::size_t>(h.width) * h.height * layer);
+  std::size_t got = 0;
+  if (h.kind == '1' || h.kind == '2' || h.kind == '3') {
+    AsciiPixels values(f, path, h);
+    while (got < px.size() && values.next(px[got])) ++got;
+  } else if (h.kind == '4') {
+    std::vector<uchar> row((h.width + 7) / 8);
+    for (int y = 0; y < h.height && std::fread(row.data(), 1, row.size(), f) == row.size(); ++y)
+      for (int x = 0; x < h.width; ++x) px[got++] = (row[x / 8] >> (7 - x % 8)) & 1 ? 255 : 0;
+  } else {
+    got = std::fread(px.data(), 1, px.size(), f);
+  }
+  if (got < px.size())
+    throw illum::InputError(path + ": truncated: " + std::to_string(got) + " of the " +
+                            std::to_string(px.size()) + " values of its " + std::to_string(h.width) +
+                            " x " + std::to_string(h.height) + " pixels");
+  return px;
+}
+
+// g3x_PnmRead's work; throws InputError.
+bool readPnm(G3Xpnm** img, const std::string& path, bool mpegSetup) {
+  std::uint64_t size = 0;
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(openRegular(path, size), std::fclose);
+  std::FILE* f = file.get();
+  const illum::PnmHeader h = illum::readPnmHeader(f, path);
+  if (h.maxValue > 255)
+    throw illum::InputError(path + ": a 16-bit PNM (maximum value " + std::to_string(h.maxValue) +
+                            "): g3x_PnmRead reads 8 bits at most, g3x_ImageRead reads it");
+  // The pixels the header declares must be there before they are allocated.
+  const long offset = std::ftell(f);
+  const std::uint64_t rest = offset < 0 ? 0 : size - static_cast<std::uint64_t>(offset);
+  if (rest < illum::pnmMinDataBytes(h))
+    throw illum::InputError(path + ": truncated: its " + std::to_string(h.width) + " x " +
+                            std::to_string(h.height) + " pixels take at least " +
+                            std::to_string(illum::pnmMinDataBytes(h)) + " bytes, the file has " +
+                            std::to_string(rest) + " after the header");
+  const int layer = (h.kind == '3' || h.kind == '6') ? 3 : 1;
+  const std::vector<uchar> px = readPixels(f, path, h, layer);
+  int cw = h.width, ch = h.height;
+  if (mpegSetup && (cw % 16 || ch % 16)) {
+    cw = cw / 16 * 16;
+    ch = ch / 16 * 16;
+    if (cw == 0 || ch == 0)
+      throw illum::InputError(path + ": " + std::to_string(h.width) + " x " + std::to_string(h.height) +
+                              " pixels, too small to crop to multiples of 16 (G3X_MPEG_SETUP)");
+    message(path + ": cropped to " + std::to_string(cw) + "x" + std::to_string(ch) +
+            " (multiples of 16, G3X_MPEG_SETUP)");
+  }
+  if (!g3x_PnmAlloc(img, cw, ch, layer, h.maxValue + 1)) return false;
+  (*img)->mode = h.kind;
+  for (int y = 0; y < ch; ++y)
+    std::memcpy((*img)->map + static_cast<std::size_t>(y) * cw * layer,
+                &px[static_cast<std::size_t>(y) * h.width * layer], static_cast<std::size_t>(cw) * layer);
+  return true;
 }
 
 }  // namespace
@@ -104,61 +222,14 @@ bool g3x_PnmAlloc(G3Xpnm** img, int width, int height, int layer, int depth) {
 
 bool g3x_PnmRead(G3Xpnm** img, const char* filename, bool MPEG_SETUP) {
   if (!img || !filename) return false;
-  std::FILE* f = std::fopen(filename, "rb");
-  if (!f) {
-    message(std::string(filename) + ": cannot open (" + std::strerror(errno) + ")");
-    return false;
+  try {
+    return readPnm(img, filename, MPEG_SETUP);
+  } catch (const illum::InputError& e) {
+    message(e.what());
+  } catch (const std::bad_alloc&) {
+    message(std::string(filename) + ": out of memory");
   }
-  char magic[2] = {0, 0};
-  long w = 0, h = 0, maxval = 1;
-  bool ok = std::fread(magic, 1, 2, f) == 2 && magic[0] == 'P' && magic[1] >= '1' && magic[1] <= '6';
-  const char mode = magic[1];
-  ok = ok && number(f, w) && number(f, h) && w > 0 && h > 0;
-  if (ok && mode != '1' && mode != '4') ok = number(f, maxval) && maxval >= 1 && maxval <= 255;
-  if (!ok) {
-    std::fclose(f);
-    message(std::string(filename) + ": not a PNM image of 8 bits or less (P1 to P6, maximum value up to 255)");
-    return false;
-  }
-  const int layer = (mode == '3' || mode == '6') ? 3 : 1;
-  std::vector<uchar> px(static_cast<std::size_t>(w) * h * layer);
-  std::size_t got = 0;
-  if (mode == '1') {  // one digit a pixel, spaces optional; 0 / 1 kept as they are (libg3x)
-    int c;
-    while (got < px.size() && (c = std::fgetc(f)) != EOF) {
-      if (c == '#')
-        while (c != EOF && c != '\n') c = std::fgetc(f);
-      else if (c == '0' || c == '1')
-        px[got++] = static_cast<uchar>(c - '0');
-    }
-  } else if (mode == '2' || mode == '3') {
-    long v;
-    while (got < px.size() && number(f, v)) px[got++] = static_cast<uchar>(v);
-  } else if (mode == '4') {  // rows of bits, each row padded to a byte; 1 (black) -> 255 as libg3x
-    std::vector<uchar> row((w + 7) / 8);
-    for (long y = 0; y < h && std::fread(row.data(), 1, row.size(), f) == row.size(); ++y)
-      for (long x = 0; x < w; ++x) px[got++] = (row[x / 8] >> (7 - x % 8)) & 1 ? 255 : 0;
-  } else {
-    got = std::fread(px.data(), 1, px.size(), f);
-  }
-  std::fclose(f);
-  if (got < px.size())
-    message(std::string(filename) + ": truncated data, " + std::to_string(got) + " of " + std::to_string(px.size()) +
-            " values read (the rest are 0)");
-  long cw = w, ch = h;
-  if (MPEG_SETUP && (w % 16 || h % 16)) {
-    cw = w / 16 * 16;
-    ch = h / 16 * 16;
-    message(std::string(filename) + ": cropped to " + std::to_string(cw) + "x" + std::to_string(ch) +
-            " (multiples of 16, G3X_MPEG_SETUP)");
-    if (cw == 0 || ch == 0) return false;
-  }
-  if (!g3x_PnmAlloc(img, static_cast<int>(cw), static_cast<int>(ch), layer, static_cast<int>(maxval + 1))) return false;
-  (*img)->mode = mode;
-  for (long y = 0; y < ch; ++y)
-    std::memcpy((*img)->map + static_cast<std::size_t>(y) * cw * layer, &px[static_cast<std::size_t>(y) * w * layer],
-                static_cast<std::size_t>(cw) * layer);
-  return true;
+  return false;
 }
 
 bool g3x_ImageRead(G3Xpnm** img, const char* filename, bool MPEG_SETUP, bool RELOAD) {
@@ -172,9 +243,12 @@ bool g3x_ImageRead(G3Xpnm** img, const char* filename, bool MPEG_SETUP, bool REL
   }
   illum::Image8 im;
   try {
-    im = illum::readImage8(filename);
+    im = illum::readImageFile(filename);
   } catch (const illum::InputError& e) {
     message(e.what());
+    return false;
+  } catch (const std::bad_alloc&) {
+    message(std::string(filename) + ": out of memory");
     return false;
   }
   G3Xpnm* fresh = nullptr;  // a new image, so that a kept one is never overwritten
@@ -182,7 +256,11 @@ bool g3x_ImageRead(G3Xpnm** img, const char* filename, bool MPEG_SETUP, bool REL
   if (MPEG_SETUP && (w % 16 || h % 16)) {
     w = w / 16 * 16;
     h = h / 16 * 16;
-    if (w == 0 || h == 0) return false;
+    if (w == 0 || h == 0) {
+      message(std::string(filename) + ": " + std::to_string(im.width) + " x " + std::to_string(im.height) +
+              " pixels, too small to crop to multiples of 16 (G3X_MPEG_SETUP)");
+      return false;
+    }
   }
   if (!g3x_PnmAlloc(&fresh, w, h, 3, 256)) return false;
   fresh->mode = '6';
