@@ -42,7 +42,8 @@ void writePng(const Image8& img, const std::string& path);
 void writeJpeg(const Image8& img, const std::string& path, int quality = 95);
 /// Writes `bytes` to `path` atomically, like writePng (any file format); throws InputError.
 void writeFileAtomically(const std::string& path, const std::string& bytes);
-/// Reads a PNG (or any format stb_image reads) into 8-bit RGB; throws InputError.
+/// Reads a PNG (or any format stb_image reads, PNM) into 8-bit RGB, as readImageFile
+/// (texture.h) checks it; throws InputError (`path: cannot read image: reason`).
 Image8 readImage8(const std::string& path);
 
 /// Places `src` into `dst` with its top-left corner at (x, y) (clipped).

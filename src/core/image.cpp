@@ -11,11 +11,11 @@
 #include <cstdio>
 #include <cstring>
 
-#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include "illum/error.h"
 #include "illum/output_file.h"
+#include "illum/texture.h"
 #include "png_writer.h"
 
 namespace illum {
@@ -70,20 +70,8 @@ void writeJpeg(const Image8& img, const std::string& path, int quality) {
 }
 
 Image8 readImage8(const std::string& path) {
-  if (std::FILE* probe = std::fopen(path.c_str(), "rb")) {
-    std::fclose(probe);
-  } else {
-    throw InputError(path + ": cannot read image: " + std::strerror(errno));
-  }
-  int w = 0, h = 0, n = 0;
-  unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 3);
-  if (!data) throw InputError(path + ": cannot read image: " + stbi_failure_reason());
-  Image8 img;
-  img.width = w;
-  img.height = h;
-  img.rgb.assign(data, data + static_cast<std::size_t>(w) * h * 3);
-  stbi_image_free(data);
-  return img;
+  // The checked reader (texture.h): regular files only, the size bounded before decoding.
+  return readImageFile(path);
 }
 
 void blit(Image& dst, const Image& src, int x, int y) {
