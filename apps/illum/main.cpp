@@ -18,23 +18,20 @@ namespace {
 
 const std::vector<std::string> kCommands = {"render", "figure", "decompose", "view"};
 
-// CLI11 checks with illum's own messages (the valid values listed): a component list
-// (illum::parseComponents) and a model name (illum::parseModel).
-std::string checkComponents(const std::string& list) {
-  try {
-    illum::parseComponents(list);
-    return {};
-  } catch (const illum::InputError& e) {
-    return e.what();
-  }
-}
-std::string checkModel(const std::string& name) {
-  try {
-    illum::parseModel(name);
-    return {};
-  } catch (const illum::InputError& e) {
-    return e.what();
-  }
+// A CLI11 check with illum's own message (the valid values listed): `parse` throws InputError
+// for a bad value (illum::parseComponents, illum::parseModel).
+template <class Parse>
+CLI::Validator illumCheck(Parse parse, const char* name) {
+  return CLI::Validator(
+      [parse](std::string& value) {
+        try {
+          parse(value);
+          return std::string();
+        } catch (const illum::InputError& e) {
+          return std::string(e.what());
+        }
+      },
+      name);
 }
 
 // Options shared by the picture-making commands.
@@ -47,10 +44,10 @@ void addImageOptions(CLI::App* cmd, illum::app::ImageArgs& a, bool withModel, in
   if (withModel) {
     cmd->add_option("--model", a.model,
                     "illumination model: course, opengl, phong, blinn-phong (default: the scene's)")
-        ->check(CLI::Validator(checkModel, "MODEL"));
+        ->check(illumCheck(illum::parseModel, "MODEL"));
     cmd->add_option("--components", a.components,
                     "terms to keep, comma-separated: ambient,diffuse,specular (default all)")
-        ->check(CLI::Validator(checkComponents, "LIST"));
+        ->check(illumCheck(illum::parseComponents, "LIST"));
     cmd->add_option("--max-input-size", a.maxInputMiB,
                     "largest scene file read, in MiB (default 256)")
         ->check(CLI::Range(1, 1 << 20));

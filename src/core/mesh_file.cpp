@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "illum/error.h"
+#include "input_file.h"
 
 // assimp checks its own invariants with ai_assert, which Debian's build keeps: a failed one
 // prints a line and aborts the process (a PLY face of no vertex did so in its triangulation, a
@@ -286,19 +287,6 @@ void checkDeclaredCounts(const std::string& path, const std::string& ext, const 
   }
 }
 
-// Opens a mesh file: a regular one only, for assimp would read a device such as /dev/zero
-// without end and wait on a FIFO.
-std::FILE* openRegularFile(const std::string& path, std::uint64_t& size) {
-  struct stat st;
-  if (::stat(path.c_str(), &st) != 0)
-    throw InputError(path + ": cannot read file: " + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw InputError(path + ": cannot read file: is a directory");
-  if (!S_ISREG(st.st_mode)) throw InputError(path + ": cannot read file: not a regular file");
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError(path + ": cannot read file: " + std::strerror(errno));
-  size = static_cast<std::uint64_t>(st.st_size);
-  return f;
-}
 
 // The first bytes of a file, where the headers are.
 constexpr std::size_t kHeadBytes = 65536;
@@ -1423,7 +1411,7 @@ Mesh loadMesh(const std::string& path) {
   // data (above).
   {
     std::uint64_t size = 0;
-    std::FILE* f = openRegularFile(path, size);
+    std::FILE* f = openRegularFile(path, "cannot read file", size);  // assimp would wait on a FIFO
     const std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(f, std::fclose);
     std::string head(kHeadBytes, '\0');
     head.resize(std::fread(head.data(), 1, head.size(), f));

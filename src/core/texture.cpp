@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "illum/error.h"
+#include "input_file.h"
 
 namespace illum {
 namespace {
@@ -103,19 +104,6 @@ namespace {
 
 using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 
-// Opens a regular file, so that a device (/dev/zero) or a FIFO is refused, not read or waited
-// on; `size` is its size in bytes.
-File openImageFile(const std::string& path, std::uint64_t& size) {
-  struct stat st;
-  if (::stat(path.c_str(), &st) != 0)
-    throw InputError(path + ": cannot read image: " + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw InputError(path + ": cannot read image: is a directory");
-  if (!S_ISREG(st.st_mode)) throw InputError(path + ": cannot read image: not a regular file");
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError(path + ": cannot read image: " + std::strerror(errno));
-  size = static_cast<std::uint64_t>(st.st_size);
-  return File(f, std::fclose);
-}
 
 // The most pixels a byte of an image file can encode, compressed (see readImageFile).
 constexpr std::uint64_t kMaxPixelsPerByte = 2048;
@@ -286,7 +274,7 @@ Image8 readBinaryPnm(const std::string& path, std::FILE* f, std::uint64_t size) 
 
 Image8 readImageFile(const std::string& path) {
   std::uint64_t size = 0;
-  const File file = openImageFile(path, size);
+  const File file(openRegularFile(path, "cannot read image", size), std::fclose);
   std::FILE* f = file.get();
   if (size == 0) throw InputError(path + ": cannot read image: the file is empty");
   unsigned char head[32] = {};
