@@ -956,8 +956,11 @@ std::string parsePlyHeader(const std::string& head, PlyHeader& h, std::uint64_t&
   const auto type = [](std::string_view name, int& size, bool& isFloat, bool& isSigned) {
     return plyType(std::string(name), size, isFloat, isSigned);
   };
-  // assimp takes any file starting with these 3 letters for PLY, and says so of others.
-  if (head.compare(0, 3, "ply") != 0 && head.compare(0, 3, "PLY") != 0) return "not a PLY file";
+  // assimp takes any file starting with these 3 letters, in any case ("pLy"), for PLY.
+  const auto lower = [&head](std::size_t i) {
+    return i < head.size() ? static_cast<char>(std::tolower(static_cast<unsigned char>(head[i]))) : '\0';
+  };
+  if (lower(0) != 'p' || lower(1) != 'l' || lower(2) != 'y') return "not a PLY file";
   for (;;) {
     const std::size_t nl = head.find('\n', pos);
     if (nl == std::string::npos) {
@@ -1221,7 +1224,8 @@ void checkPly(const std::string& path, std::FILE* f, const std::string& head) {
   PlyHeader h;
   std::uint64_t line = 0;
   const std::string problem = parsePlyHeader(head, h, line);
-  if (problem == "not a PLY file") return;  // assimp says so in its words
+  // Never left to assimp: it hangs or crashes on headers it half understands.
+  if (problem == "not a PLY file") fail(path, "not a PLY file (it must begin with the line \"ply\")");
   if (!problem.empty()) {
     if (line) failAt(path, line, problem);
     fail(path, problem);
