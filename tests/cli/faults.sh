@@ -93,6 +93,10 @@ mkfifo slowpipe.json
 (sleep 30) > slowpipe.json & holder=$!   # a writer that never writes: illum waits in read()
 stop_at "reading a pipe" INT 0.5 -- "$illum" render slowpipe.json -o stage.png -q
 kill $holder 2>/dev/null; wait $holder 2>/dev/null
+# 50 MB of JSON: a million point overlays (about 4 s of parsing and building).
+python3 -c "import sys; sys.stdout.write('{\"overlays\": [' + ','.join(['{\"type\": \"point\", \"position\": [0.5, 0.25, 0.125]}'] * 1000000) + ']}')" > parse.json
+stop_at "parsing 50 MB of JSON" INT 0.8 -- "$illum" render parse.json -o stage.png -q --width 16 --height 12
+rm -f parse.json
 echo '{"objects": [{"shape": "torus", "resolution": 4096}]}' > heavy.json
 stop_at "tessellating 16 million triangles" TERM 0.3 -- "$illum" render heavy.json -o stage.png -q
 echo '{"objects": [{"shape": "cube", "resolution": 1000}]}' > cube.json
@@ -101,6 +105,7 @@ stop_at "rendering" INT 0.5 -- "$illum" render slow.json -o stage.png -q --width
 echo '{"objects": [{"shape": "torus", "resolution": 2048}]}' > glheavy.json
 stop_at "drawing 4 million triangles with GL" TERM 0.5 -- "$illum" render glheavy.json -o stage.png -q --renderer gl
 stop_at "rendering a decomposition" INT 0.5 -- "$illum" decompose slow.json -o stage.png -q --width 800 --height 600
+stop_at "rendering and encoding 8192x8192 in bands" TERM 1.5 -- "$illum" render sphere.json -o stage.png -q --width 8192 --height 8192
 
 # 7. A picture larger than its memory: 8192 x 8192 held whole would take about 1.3 GB; streamed
 # in bands it stays small.
