@@ -1,8 +1,8 @@
 # illum: set-up, build, demo and tests in two commands on a fresh Debian 12 machine.
 #   make demo   installs what is missing, builds, renders the shine figure
 #   make test   installs what is missing, builds, runs every test (ctest)
-# Other targets: build, deps, asan (AddressSanitizer + UBSan build of the tests), bench,
-# install (PREFIX=/usr/local), clean.
+# Other targets: build, deps, asan (AddressSanitizer + UBSan build of the tests), fuzz (the
+# libFuzzer harnesses, FUZZ_SECONDS each), bench, install (PREFIX=/usr/local), clean.
 
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
@@ -63,7 +63,7 @@ install: build
 	@echo "installed in $(PREFIX): bin/illum, lib/libg3x.so, include/g3x/, lib/pkgconfig/g3x.pc"
 
 clean:
-	rm -rf $(BUILD) build-asan out
+	rm -rf $(BUILD) build-asan build-fuzz out
 
 # --- fuzzing (tests/fuzz/README.md) ---------------------------------------------------------
 # make fuzz: libFuzzer harnesses built by clang-14 with ASan + UBSan in build-fuzz/, each run
