@@ -2,14 +2,9 @@
 
 #include "illum/image.h"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 
 #include <stb_image_write.h>
 

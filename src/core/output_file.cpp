@@ -107,7 +107,7 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
   }
   const int err = errno;
   if (err != EOPNOTSUPP && err != EISDIR && err != EINVAL && err != ENOSYS)
-    fail(path, "cannot write file", err == ENOENT ? ENOENT : err);
+    fail(path, "cannot write file", err);
   // No O_TMPFILE here: a temporary name beside the target.
   std::string tmpl = path_ + ".tmp-XXXXXX";
   std::vector<char> buf(tmpl.begin(), tmpl.end());

@@ -197,18 +197,6 @@ class SceneReader {
     return x;
   }
 
-  float positive(const Value& v, const std::string& field) const {
-    const float x = number(v, field);
-    if (!(x > 0.0f)) fail(v.location(), quoted(field) + " must be > 0, got " + num(v.asNumber()));
-    return x;
-  }
-
-  float nonNegative(const Value& v, const std::string& field) const {
-    const float x = number(v, field);
-    if (!(x >= 0.0f)) fail(v.location(), quoted(field) + " must be >= 0, got " + num(v.asNumber()));
-    return x;
-  }
-
   int integer(const Value& v, const std::string& field, int lo, int hi) const {
     if (!v.isNumber()) wrongType(v, field, "an integer");
     const double d = v.asNumber();
@@ -244,32 +232,22 @@ class SceneReader {
     return a;
   }
 
-  // An RGB colour with channels in [0,1].
-  glm::vec3 color(const Value& v, const std::string& field) const {
+  // Three numbers, each in [lo, hi] (numberIn, located at the offending one).
+  glm::vec3 vec3In(const Value& v, const std::string& field, double lo, double hi,
+                   const char* why = nullptr) const {
     vec3(v, field);  // shape and type
     glm::vec3 c;
     for (int i = 0; i < 3; ++i)
-      c[i] = numberIn(v.items()[i], field + "[" + std::to_string(i) + "]", 0.0f, 1.0f);
+      c[i] = numberIn(v.items()[i], field + "[" + std::to_string(i) + "]", lo, hi, why);
     return c;
   }
 
-  // A light colour: channels >= 0 (lights may be brighter than white).
-  glm::vec3 nonNegativeVec3(const Value& v, const std::string& field) const {
-    vec3(v, field);
-    glm::vec3 c;
-    for (int i = 0; i < 3; ++i)
-      c[i] = nonNegative(v.items()[i], field + "[" + std::to_string(i) + "]");
-    return c;
-  }
+  // An RGB colour with channels in [0,1].
+  glm::vec3 color(const Value& v, const std::string& field) const { return vec3In(v, field, 0.0, 1.0); }
 
   // A point of the scene: each coordinate within ±kMaxCoordinate.
   glm::vec3 point(const Value& v, const std::string& field) const {
-    vec3(v, field);
-    glm::vec3 p;
-    for (int i = 0; i < 3; ++i)
-      p[i] = numberIn(v.items()[i], field + "[" + std::to_string(i) + "]", -kMaxCoordinate,
-                      kMaxCoordinate, "illum's range of coordinates");
-    return p;
+    return vec3In(v, field, -kMaxCoordinate, kMaxCoordinate, "illum's range of coordinates");
   }
 
   // A length (a radius, a size): within [kMinLength, kMaxLength].
@@ -279,12 +257,7 @@ class SceneReader {
 
   // A light colour: channels in [0, kMaxLightValue].
   glm::vec3 lightColor(const Value& v, const std::string& field) const {
-    vec3(v, field);
-    glm::vec3 c;
-    for (int i = 0; i < 3; ++i)
-      c[i] = numberIn(v.items()[i], field + "[" + std::to_string(i) + "]", 0.0, kMaxLightValue,
-                      "illum's range of light values");
-    return c;
+    return vec3In(v, field, 0.0, kMaxLightValue, "illum's range of light values");
   }
 
   // --- camera ----------------------------------------------------------------------------
