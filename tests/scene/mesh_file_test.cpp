@@ -6,6 +6,8 @@
 
 #include <assimp/postprocess.h>
 #include <gtest/gtest.h>
+
+#include "scratch_files.h"
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -30,16 +32,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string tmpPath(const std::string& name) {
-  const fs::path dir = fs::path(ILLUM_TEST_TMP) / "mesh_file";
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
-
+std::string tmpPath(const std::string& name) { return test::scratchPath("mesh_file", name); }
 std::string writeFile(const std::string& name, const std::string& bytes) {
-  const std::string path = tmpPath(name);
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
+  return test::writeScratch("mesh_file", name, bytes);
 }
 
 // The mesh is consistent: unit normals per vertex, indices in range.

@@ -3,6 +3,8 @@
 // and the reason (and the line of a PNM header), before anything large is allocated.
 
 #include <gtest/gtest.h>
+
+#include "scratch_files.h"
 #include <sys/stat.h>
 
 #include <chrono>
@@ -22,16 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string tmpPath(const std::string& name) {
-  const fs::path dir = fs::path(ILLUM_TEST_TMP) / "texture_read";
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
-
+std::string tmpPath(const std::string& name) { return test::scratchPath("texture_read", name); }
 std::string writeFile(const std::string& name, const std::string& bytes) {
-  const std::string path = tmpPath(name);
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
+  return test::writeScratch("texture_read", name, bytes);
 }
 
 std::string errorOf(const std::string& path) {
