@@ -1,8 +1,16 @@
 cmake_minimum_required(VERSION 3.20)
 project(illum VERSION 0.1.0 LANGUAGES C CXX)
 
-# illum: the classic illumination models (ambient, Lambert, Phong) as a library,
-# a CPU reference renderer (Embree) and the `illum` command line.
+# illum: the classic illumination models (ambient, Lambert, Phong) as a library in layers
+# (docs/architecture.md), each a target that uses only those below it:
+#
+#   core    the model, scenes and scene files, camera, primitives, overlays (GLM only)
+#   io      mesh files (assimp), images and PNG, outputs written atomically, fonts
+#   cpu     the CPU renderer and ray tracer (Embree, TBB)
+#   gl      the OpenGL 3.3 renderer and headless contexts (libepoxy, EGL)
+#   window  GLFW windows, the one table of keys and mouse actions, the program API
+#   g3x     libg3x's C API on illum (libg3x.so)
+#   apps    the `illum` command and its viewer
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -11,116 +19,120 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Everything is position-independent: the libg3x layer is a shared library (libg3x.so) that
 # C programs link with `pkg-config --libs g3x`, and it contains the other libraries.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The optional layers, each on by default; with all of them off only the portable core is
+# built (tests/portable checks that it then needs nothing but GLM).
+option(ILLUM_WITH_TBB "Parallel loops of the core on TBB (a plain loop without)" ON)
+option(ILLUM_WITH_IO "The io layer: mesh files (assimp), images, PNG" ON)
+option(ILLUM_WITH_EMBREE "The CPU renderer (Embree 3, TBB); needs io" ON)
+option(ILLUM_WITH_GL "The OpenGL renderer (libepoxy, EGL)" ON)
+option(ILLUM_WITH_GLFW "Windows, the viewer and libg3x (GLFW, Dear ImGui); needs gl and io" ON)
 option(ILLUM_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
-option(ILLUM_BUILD_TESTS "Build the tests" ON)
-option(ILLUM_BUILD_BENCH "Build the benchmarks" ON)
+option(ILLUM_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(ILLUM_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(ILLUM_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+set(ILLUM_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH
+    "Where the figures' labels find DejaVuSans.ttf (the ILLUM_FONT environment variable overrides it)")
 
-add_compile_options(-Wall -Wextra)
-if(ILLUM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+if(ILLUM_WITH_EMBREE AND NOT ILLUM_WITH_IO)
+  message(FATAL_ERROR "ILLUM_WITH_EMBREE needs ILLUM_WITH_IO")
+endif()
+if(ILLUM_WITH_GLFW AND NOT (ILLUM_WITH_GL AND ILLUM_WITH_IO))
+  message(FATAL_ERROR "ILLUM_WITH_GLFW needs ILLUM_WITH_GL and ILLUM_WITH_IO")
 endif()
 
-# Put the `illum` executable at build/illum, as the README says.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# illum_defaults(target): the project's warnings and, with ILLUM_SANITIZE, the sanitizers, for
+# one of our own targets (not for a parent project's).
+add_library(illum_defaults INTERFACE)
+target_compile_options(illum_defaults INTERFACE -Wall -Wextra)
+if(ILLUM_SANITIZE)
+  target_compile_options(illum_defaults INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(illum_defaults INTERFACE -fsanitize=address,undefined)
+endif()
+function(illum_defaults target)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:illum_defaults>)
+endfunction()
+# illum_program(target): a program of ours, put at the top of the build folder (build/illum,
+# build/examples/..., the benchmark tools) where the README and the scripts find it.
+function(illum_program target)
+  illum_defaults(${target})
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
 
 find_package(glm REQUIRED)
-find_package(embree 3 REQUIRED)
-find_package(TBB REQUIRED)
-find_package(assimp REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(ZLIB REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+if(ILLUM_WITH_TBB OR ILLUM_WITH_EMBREE OR ILLUM_WITH_GL)
+  find_package(TBB REQUIRED)
+endif()
+if(ILLUM_WITH_IO OR ILLUM_WITH_GL OR ILLUM_WITH_GLFW)
+  find_package(PkgConfig REQUIRED)
+endif()
+# Each layer's libraries, found here so that every folder sees their targets.
+if(ILLUM_WITH_IO)
+  find_package(assimp REQUIRED)
+  find_package(ZLIB REQUIRED)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+endif()
+if(ILLUM_WITH_EMBREE)
+  find_package(embree 3 REQUIRED)
+endif()
+if(ILLUM_WITH_GL)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+endif()
+if(ILLUM_WITH_GLFW)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
 
-# --- illum::core: model, camera, scene, meshes, images, scene files (no OpenGL) ---
-# Every .cpp of src/core (model, camera, scene, meshes, images, scene files) and src/rt
-# (the Embree renderer) is part of the library.
-file(GLOB ILLUM_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/rt/*.cpp)
-add_library(illum_core ${ILLUM_CORE_SOURCES})
-add_library(illum::core ALIAS illum_core)
-target_include_directories(illum_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(illum_core
-  PUBLIC glm::glm
-  PRIVATE embree TBB::tbb assimp::assimp PkgConfig::STB ZLIB::ZLIB Threads::Threads)
-target_compile_definitions(illum_core PRIVATE
-  ILLUM_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+add_subdirectory(src/core)
+if(ILLUM_WITH_IO)
+  add_subdirectory(src/io)
+endif()
+if(ILLUM_WITH_EMBREE)
+  add_subdirectory(src/cpu)
+endif()
+if(ILLUM_WITH_GL)
+  add_subdirectory(src/gl)
+endif()
+if(ILLUM_WITH_GLFW)
+  add_subdirectory(src/window)
+  add_subdirectory(src/g3x)
+endif()
 
-# --- illum::gl: the OpenGL 3.3 renderer and its contexts (headless EGL; GLFW in the viewer) ---
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-file(GLOB ILLUM_GLSL CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gl/shaders/*.glsl)
-set(ILLUM_EMBEDDED_GLSL ${CMAKE_BINARY_DIR}/generated/embedded_glsl.cpp)
-string(REPLACE ";" "|" ILLUM_GLSL_ARG "${CMAKE_SOURCE_DIR}/include/illum/shading/illumination.glsl;${ILLUM_GLSL}")
-add_custom_command(
-  OUTPUT ${ILLUM_EMBEDDED_GLSL}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ILLUM_EMBEDDED_GLSL}
-          -DINPUTS=${ILLUM_GLSL_ARG} -P ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
-  DEPENDS ${CMAKE_SOURCE_DIR}/include/illum/shading/illumination.glsl ${ILLUM_GLSL}
-          ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
-  COMMENT "Embedding the GLSL sources" VERBATIM)
-file(GLOB ILLUM_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gl/*.cpp)
-add_library(illum_gl ${ILLUM_GL_SOURCES} ${ILLUM_EMBEDDED_GLSL})
-add_library(illum::gl ALIAS illum_gl)
-target_include_directories(illum_gl PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(illum_gl PUBLIC illum::core PRIVATE PkgConfig::EPOXY TBB::tbb)
-
-# --- illum::g3x: libg3x's API on illum (libg3x.so + g3x.pc), for the course's C programs ---
-find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
-file(GLOB ILLUM_G3X_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/g3x/*.cpp)
-add_library(illum_g3x SHARED ${ILLUM_G3X_SOURCES})
-add_library(illum::g3x ALIAS illum_g3x)
-set_target_properties(illum_g3x PROPERTIES OUTPUT_NAME g3x LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_include_directories(illum_g3x PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include/g3x> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_SOURCE_DIR}/src)
-# Our own sources call the real glEnable/glDisable (g3x.h wraps them for programs).
-target_compile_definitions(illum_g3x PRIVATE G3X_NO_GL_WRAPPERS)
-# Export the g3x API only (cmake/g3x.map), not the illum libraries linked inside nor our own
-# C++ internals.
-target_link_options(illum_g3x PRIVATE -Wl,--exclude-libs,ALL
-                    -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/g3x.map)
-set_target_properties(illum_g3x PROPERTIES LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/g3x.map)
-find_package(glfw3 3.3 REQUIRED)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-target_link_libraries(illum_g3x PUBLIC OpenGL::GL OpenGL::GLU m PRIVATE illum::gl PkgConfig::EPOXY PkgConfig::IMGUI glfw)
-configure_file(${CMAKE_SOURCE_DIR}/cmake/g3x.pc.in ${CMAKE_BINARY_DIR}/g3x.pc @ONLY)
-
-# --- installation (make install; cmake --install build --prefix DIR): the illum command,
-# libg3x.so, its headers and a relocatable g3x.pc, so that `pkg-config g3x` works without
-# PKG_CONFIG_PATH once the prefix is a standard one (/usr/local by default) ---
-include(GNUInstallDirs)
-configure_file(${CMAKE_SOURCE_DIR}/cmake/g3x-installed.pc.in ${CMAKE_BINARY_DIR}/installed/g3x.pc @ONLY)
-install(TARGETS illum_g3x LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/g3x DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${CMAKE_BINARY_DIR}/installed/g3x.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
-
-# --- the command line, with the viewer (GLFW + Dear ImGui; ImGui stays out of the library) ---
-target_link_libraries(illum_gl PRIVATE glfw)
-file(GLOB ILLUM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/viewer/*.cpp)
-add_executable(illum apps/illum/main.cpp apps/illum/commands.cpp ${ILLUM_VIEWER_SOURCES})
-target_include_directories(illum PRIVATE ${CMAKE_SOURCE_DIR}/apps)
-target_link_libraries(illum PRIVATE illum::core illum::gl CLI11::CLI11 PkgConfig::IMGUI PkgConfig::EPOXY glfw)
-install(TARGETS illum RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-option(ILLUM_BUILD_EXAMPLES "Build the examples" ON)
-if(ILLUM_BUILD_EXAMPLES)
-  add_subdirectory(examples)
+set(ILLUM_FULL OFF)
+if(ILLUM_WITH_IO AND ILLUM_WITH_EMBREE AND ILLUM_WITH_GL AND ILLUM_WITH_GLFW)
+  set(ILLUM_FULL ON)
+endif()
+if(ILLUM_FULL)
+  add_subdirectory(apps)
+  # --- installation (make install; cmake --install build --prefix DIR): the illum command,
+  # libg3x.so, its headers and a relocatable g3x.pc, so that `pkg-config g3x` works without
+  # PKG_CONFIG_PATH once the prefix is a standard one (/usr/local by default) ---
+  include(GNUInstallDirs)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/g3x-installed.pc.in ${PROJECT_BINARY_DIR}/installed/g3x.pc @ONLY)
+  install(TARGETS illum RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS illum_g3x LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/g3x DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES ${PROJECT_BINARY_DIR}/installed/g3x.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  if(ILLUM_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+  endif()
+  if(ILLUM_BUILD_BENCH)
+    find_package(benchmark QUIET)
+    add_subdirectory(bench)  # the benchmark binary itself needs Google Benchmark
+  endif()
 endif()
 
 if(ILLUM_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
-endif()
-if(ILLUM_BUILD_BENCH)
-  find_package(benchmark QUIET)
-  add_subdirectory(bench)  # the benchmark binary itself needs Google Benchmark
+  if(ILLUM_FULL)
+    add_subdirectory(tests)
+  else()
+    message(STATUS "illum: tests need every layer; they are off in this configuration")
+  endif()
 endif()

@@ -7,7 +7,7 @@
 //    through each pixel centre (clipped to [near, far] along the view axis), at each hit one
 //    shadow ray per light (raytrace.shadows; `samples` rays for an area light), then, while
 //    depth < raytrace.depth, a mirror ray (kr > 0) and a refracted ray (kt > 0), with the
-//    same rt::leaveSurface offsets, rt::mirrorDirection / rt::refractDirection and Schlick
+//    same cpu::leaveSurface offsets, cpu::mirrorDirection / cpu::refractDirection and Schlick
 //    split as the renderer. The rays are stored, by kind, in pixel order.
 //    Exact for point lights; for area lights the count is exact but the jitter of the disc
 //    samples is this program's own (the renderer's generator is private to it).
@@ -15,7 +15,7 @@
 //    for primary, mirror and refracted rays, rtcOccluded1 for shadow rays, straight on the
 //    scene handle (no shading point recovery), and primary rays also as 8-wide packets
 //    (rtcIntersect8, what the renderer uses for them). Median of N runs.
-// 3. Times, in the same process, the Embree scene build (rt::EmbreeScene) and the whole
+// 3. Times, in the same process, the Embree scene build (cpu::EmbreeScene) and the whole
 //    illum::render of the same image (build included, as the CLI), median of N runs.
 // Prints the ray counts, the raw Mrays/s, illum's Mrays/s = all rays / render time (and
 // without the build) and their ratio. --json prints one JSON object instead.
@@ -39,11 +39,12 @@
 #include <string>
 #include <vector>
 
-#include "illum/render.h"
+#include "illum/cpu/render.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
-#include "rt/embree_scene.h"
-#include "rt/optics.h"
+#include "illum/io/scene_files.h"
+#include "cpu/embree_scene.h"
+#include "cpu/optics.h"
 
 namespace {
 
@@ -85,7 +86,7 @@ bool whitted(const illum::Scene& s) {
 
 class TreeBuilder {
  public:
-  TreeBuilder(const illum::Scene& s, const illum::rt::EmbreeScene& e, bool w)
+  TreeBuilder(const illum::Scene& s, const illum::cpu::EmbreeScene& e, bool w)
       : scene_(s), embree_(e), whitted_(w) {}
 
   void pixel(int i, int j, int width, int height, RaySet& out, std::mt19937& rng) const {
@@ -95,13 +96,13 @@ class TreeBuilder {
     if (cosAxis <= 0.0f) return;  // the renderer traces nothing there either
     const float tnear = cam.near / cosAxis, tfar = cam.far / cosAxis;
     out.primary.push_back({ray.origin, ray.direction, tnear, tfar});
-    illum::rt::SurfaceHit hit;
+    illum::cpu::SurfaceHit hit;
     if (embree_.intersect(ray, tnear, tfar, hit)) shade(ray, hit, 0, out, rng);
   }
 
  private:
   const illum::Scene& scene_;
-  const illum::rt::EmbreeScene& embree_;
+  const illum::cpu::EmbreeScene& embree_;
   bool whitted_;
 
   void trace(const Ray& ray, int depth, RaySet& out, std::vector<StoredRay>& kind,
@@ -109,7 +110,7 @@ class TreeBuilder {
     const float inf = std::numeric_limits<float>::infinity();
     kind.push_back({ray.origin, ray.direction, 0.0f, inf});
     out.maxDepth = std::max(out.maxDepth, depth);
-    illum::rt::SurfaceHit hit;
+    illum::cpu::SurfaceHit hit;
     if (embree_.intersect(ray, 0.0f, inf, hit)) shade(ray, hit, depth, out, rng);
   }
 
@@ -140,7 +141,7 @@ class TreeBuilder {
           const float r = L.radius * std::sqrt(u), phi = 6.2831853f * std::min(v, 0.999999f);
           target += r * (std::cos(phi) * a + std::sin(phi) * b);
         }
-        const glm::vec3 o = illum::rt::leaveSurface(P, Ng, target - P);
+        const glm::vec3 o = illum::cpu::leaveSurface(P, Ng, target - P);
         const glm::vec3 d = target - o;
         const float len = glm::length(d);
         if (len <= 0.0f) continue;
@@ -149,7 +150,7 @@ class TreeBuilder {
     }
   }
 
-  void shade(const Ray& ray, const illum::rt::SurfaceHit& hit, int depth, RaySet& out,
+  void shade(const Ray& ray, const illum::cpu::SurfaceHit& hit, int depth, RaySet& out,
              std::mt19937& rng) const {
     if (!whitted_) return;
     const illum::Material& m = scene_.objects[hit.object].material;
@@ -159,22 +160,22 @@ class TreeBuilder {
       shadowRays(hit.position, hit.geometricNormal, N, out, rng);
     if (depth >= scene_.raytrace.depth || (m.reflection <= 0.0f && m.transparency <= 0.0f)) return;
     const glm::vec3 d = ray.direction;
-    const glm::vec3 mirror = illum::rt::mirrorDirection(d, N);
+    const glm::vec3 mirror = illum::cpu::mirrorDirection(d, N);
     const bool entering = glm::dot(hit.geometricNormal, d) < 0.0f;
     const float nFrom = entering ? 1.0f : m.ior, nTo = entering ? m.ior : 1.0f;
     glm::vec3 refracted = mirror;
-    const bool tir = !illum::rt::refractDirection(d, N, nFrom / nTo, refracted);
+    const bool tir = !illum::cpu::refractDirection(d, N, nFrom / nTo, refracted);
     float kr = m.reflection, kt = m.transparency;
     if (m.fresnel && kt > 0.0f) {
-      const float R = tir ? 1.0f : illum::rt::schlick(d, N, nFrom, nTo);
+      const float R = tir ? 1.0f : illum::cpu::schlick(d, N, nFrom, nTo);
       kr += kt * R;
       kt *= 1.0f - R;
     }
     if (kr > 0.0f)
-      trace(Ray{illum::rt::leaveSurface(hit.position, hit.geometricNormal, mirror), mirror},
+      trace(Ray{illum::cpu::leaveSurface(hit.position, hit.geometricNormal, mirror), mirror},
             depth + 1, out, out.mirror, rng);
     if (kt > 0.0f)
-      trace(Ray{illum::rt::leaveSurface(hit.position, hit.geometricNormal, refracted), refracted},
+      trace(Ray{illum::cpu::leaveSurface(hit.position, hit.geometricNormal, refracted), refracted},
             depth + 1, out, out.refracted, rng);
   }
 };
@@ -312,7 +313,7 @@ int main(int argc, char** argv) {
   try {
     const illum::Scene scene = illum::loadScene(path);
     const bool w = whitted(scene);
-    const illum::rt::EmbreeScene embree(scene);
+    const illum::cpu::EmbreeScene embree(scene);
     const RTCScene handle = embree.handle();
 
     // 1. The ray tree, one row per task, concatenated in row order.
@@ -339,7 +340,7 @@ int main(int argc, char** argv) {
     const double tRaw8 = tPrimary8 + tShadow + tMirror + tRefracted;
 
     // 3. The whole renderer, and its Embree scene build alone.
-    const double tBuild = medianTime(runs, [&] { const illum::rt::EmbreeScene again(scene); });
+    const double tBuild = medianTime(runs, [&] { const illum::cpu::EmbreeScene again(scene); });
     const illum::RenderOptions options(width, height);
     const double tRender = medianTime(runs, [&] { const illum::Image img = illum::render(scene, options); });
 

@@ -32,20 +32,14 @@
 #include <string>
 #include <vector>
 
-#include "gl/shader.h"
-#include "illum/figures.h"
+#include "gl/embedded_glsl.h"
+#include "illum/gl/shader.h"
+#include "illum/cpu/figures.h"
 #include "illum/gl/context.h"
 #include "illum/gl/renderer.h"
 #include "illum/material.h"
 #include "illum/primitives.h"
 #include "illum/transform.h"
-
-namespace illum::gl::embedded {
-extern const char* const mesh_vert;
-extern const char* const mesh_frag;
-extern const char* const sphere_vert;
-extern const char* const sphere_frag;
-}  // namespace illum::gl::embedded
 
 namespace {
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "illum/image.h"
+#include "illum/io/image_file.h"
 
 namespace {
 

@@ -17,11 +17,12 @@
 #include <map>
 #include <string>
 
-#include "illum/mesh_topology.h"
-#include "illum/render.h"
+#include "gl/mesh_topology.h"
+#include "illum/cpu/render.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
-#include "illum/screen_culling.h"
+#include "illum/io/scene_files.h"
+#include "gl/screen_culling.h"
 
 namespace {
 

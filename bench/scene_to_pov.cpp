@@ -6,7 +6,7 @@
 // The image size only enters the camera (POV-Ray's horizontal `angle` and the `right`
 // vector's length follow the aspect ratio); render with the same +W/+H.
 //
-// The mapping (SPEC §2, §7):
+// The mapping (model.md §2, §7):
 //   course model   phong = spec·shine, phong_size = 1/(1−shine)  (POV's phong is
 //                  phong·(R·V)^phong_size·light colour, untinted, zero where N·L ≤ 0: the
 //                  course's highlight). shine ≥ 1 (a highlight of zero width) writes phong 0.
@@ -26,7 +26,7 @@
 //                  `sky` is the scene's up; fovy (vertical) becomes POV's horizontal angle.
 //                  POV-Ray has no near/far planes: objects outside [near, far] would show.
 //
-// Ray-traced effects (SPEC §8, Whitted: local + kr × mirror colour + kt × refracted colour):
+// Ray-traced effects (model.md §8, Whitted: local + kr × mirror colour + kt × refracted colour):
 //   shadows        raytrace.shadows: objects cast shadows (no `no_shadow`); otherwise every
 //                  object is `no_shadow`. Lights are never `shadowless` (see above). Area
 //                  lights (radius > 0) are not converted: POV-Ray's area_light samples a
@@ -72,6 +72,7 @@
 #include "illum/mesh.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
+#include "illum/io/scene_files.h"
 
 namespace {
 

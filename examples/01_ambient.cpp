@@ -1,6 +1,6 @@
 // ① Ambient alone: every point of the sphere gets ambi × Col^Ω, so the sphere is a flat
 // disc — its 3D shape is invisible (the source's first component).
-#include <illum/program.h>
+#include <illum/window/program.h>
 
 int main() {
   illum::Program p("01_ambient", 400, 300);

@@ -1,6 +1,6 @@
 // ② + diffuse (Lambert): diff × (N·w) × Col^Ω brightest where the light is at the zenith,
 // fading to the horizon; the light here is off to the left, so the right side is dark.
-#include <illum/program.h>
+#include <illum/window/program.h>
 
 int main() {
   illum::Program p("02_diffuse", 400, 300);

@@ -1,6 +1,6 @@
 // ③ + specular: spec × shine × (−u·w_r)^(1/(1−shine)) in the light's colour. Four spheres,
 // shine = 0.2, 0.5, 0.8, 0.99 from left to right: the highlight shrinks and sharpens.
-#include <illum/program.h>
+#include <illum/window/program.h>
 
 #include <glm/geometric.hpp>
 

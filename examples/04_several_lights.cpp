@@ -1,6 +1,6 @@
 // Several lights: ambient once, each light adds its own diffuse term (times its diffuse
 // colour) and its own highlight (in its specular colour). Red, green and blue lights.
-#include <illum/program.h>
+#include <illum/window/program.h>
 
 int main() {
   illum::Program p("04_several_lights", 400, 300);

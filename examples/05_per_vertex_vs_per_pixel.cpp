@@ -1,7 +1,7 @@
 // Per vertex (Gouraud, as fixed-function OpenGL and libg3x draw) against per pixel, on the
 // same coarse sphere (16 segments): the per-vertex highlight is smeared over whole facets,
 // or missed when it falls between vertices.
-#include <illum/program.h>
+#include <illum/window/program.h>
 
 #include <illum/primitives.h>
 

@@ -1,7 +1,7 @@
 // Unlit overlays: "switch the light off, draw the lines". At one point P of the sphere, the
 // vectors of the formula: N (green), w towards the light (yellow), w_r its mirror (magenta),
 // and −u towards the eye (cyan); the axes at the origin.
-#include <illum/program.h>
+#include <illum/window/program.h>
 
 #include <glm/geometric.hpp>
 

@@ -1,7 +1,8 @@
 // Hard shadows (beyond OpenGL, by ray tracing): a shadow ray towards each light; a point the
 // light cannot see keeps only its ambient term for that light.
 #include <illum/primitives.h>
-#include <illum/render.h>
+#include <illum/cpu/render.h>
+#include "illum/io/image_file.h"
 
 int main() {
   illum::Scene scene;

@@ -1,7 +1,8 @@
 // Soft shadows: a spherical area light (radius 1.2) sampled by 64 stratified shadow rays;
 // the penumbra is the part of the ground that sees only some of the light.
 #include <illum/primitives.h>
-#include <illum/render.h>
+#include <illum/cpu/render.h>
+#include "illum/io/image_file.h"
 
 int main() {
   illum::Scene scene;

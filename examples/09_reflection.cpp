@@ -1,7 +1,8 @@
 // Mirror reflection (Whitted): local + kr × (colour seen along the mirror direction). A
 // mirror ball (kr = 0.8) between two coloured spheres on a slightly reflective ground.
 #include <illum/primitives.h>
-#include <illum/render.h>
+#include <illum/cpu/render.h>
+#include "illum/io/image_file.h"
 
 int main() {
   illum::Scene scene;

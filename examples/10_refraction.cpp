@@ -2,7 +2,8 @@
 // ior 1.5, total internal reflection inside, Schlick's Fresnel weighting switched on. A
 // glass ball in front of a checker of coloured spheres: the view through it is inverted.
 #include <illum/primitives.h>
-#include <illum/render.h>
+#include <illum/cpu/render.h>
+#include "illum/io/image_file.h"
 
 int main() {
   illum::Scene scene;

@@ -1,8 +1,9 @@
 // Textures: the object's colour Col^Ω read from an image (PNG/JPEG) or a procedural checker
 // at the point's uv coordinates, then lit by the same model.
 #include <illum/primitives.h>
-#include <illum/render.h>
+#include <illum/cpu/render.h>
 #include <illum/transform.h>
+#include "illum/io/image_file.h"
 
 int main() {
   illum::Scene scene;

@@ -1,7 +1,8 @@
 // Bump mapping: a height field h(u,v) tilts the normal, N' = normalize(N − s (h_u T + h_v B)),
 // so the surface looks rough while the geometry stays a smooth sphere (see its silhouette).
 // Left: procedural waves; right: the brick height map.
-#include <illum/render.h>
+#include <illum/cpu/render.h>
+#include "illum/io/image_file.h"
 
 int main() {
   illum::Scene scene;

@@ -2,8 +2,9 @@
 // with n = 2·rgb − 1 and T = ∂P/∂u. Left: bricks textured only; right: the same with their
 // normal map — the mortar joints catch the light, on a flat square.
 #include <illum/primitives.h>
-#include <illum/render.h>
+#include <illum/cpu/render.h>
 #include <illum/transform.h>
+#include "illum/io/image_file.h"
 
 int main() {
   illum::Scene scene;

@@ -1,14 +1,38 @@
-# tests/**/*_test.cpp go into two GoogleTest binaries: illum_gl_tests (tests/parity/, which
-# need an OpenGL context, headless through EGL) and illum_tests (everything else). Every
-# tests/cli/*.sh is a ctest of its own, run with the illum executable, the source tree and a
-# scratch folder.
+# The tests, beside the layer each one tests (tests/core, tests/io, tests/cpu, tests/gl,
+# tests/g3x; tests/cli for the `illum` command; tests/portable for the core alone), each
+# registered here by name:
+#   illum_tests     GoogleTest, no OpenGL context (core, io, cpu, and gl's CPU-side parts)
+#   illum_gl_tests  GoogleTest, with an OpenGL context (headless through EGL)
+#   g3x_tests       GoogleTest, linking libg3x.so only
+#   cli.<script>    each tests/cli/<script>.sh, run with the illum executable, the source tree
+#                   and a scratch folder
+# A test that cannot run here (a tool missing) exits 77 and CTest reports it as skipped.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB_RECURSE ILLUM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-file(GLOB_RECURSE ILLUM_GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parity/*_test.cpp)
-file(GLOB_RECURSE ILLUM_G3X_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/g3x/*_test.cpp)
-list(REMOVE_ITEM ILLUM_TEST_SOURCES ${ILLUM_GL_TEST_SOURCES} ${ILLUM_G3X_TEST_SOURCES})
+add_executable(illum_tests
+  core/camera_test.cpp core/image_test.cpp core/interaction_test.cpp core/json_value_test.cpp
+  core/numeric_range_test.cpp core/scene_file_test.cpp core/shading_test.cpp
+  io/mesh_file_test.cpp io/output_file_test.cpp io/texture_read_test.cpp
+  cpu/figures_test.cpp cpu/overlay_clip_test.cpp cpu/raytrace_test.cpp cpu/reference_test.cpp
+  cpu/render_test.cpp cpu/robust_render_test.cpp cpu/texture_test.cpp
+  gl/mesh_topology_test.cpp gl/screen_culling_test.cpp)
+add_executable(illum_gl_tests gl/frame_memory_test.cpp gl/gl_parity_test.cpp)
+add_executable(g3x_tests
+  g3x/g3x_control_test.cpp g3x/g3x_math_test.cpp g3x/g3x_pnm_read_test.cpp g3x/g3x_pnm_test.cpp
+  g3x/glut_shapes_test.cpp)
+
+foreach(binary illum_tests illum_gl_tests)
+  target_link_libraries(${binary} PRIVATE illum::cpu illum::gl illum::io GTest::gtest GTest::gtest_main)
+  target_include_directories(${binary} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${binary} PRIVATE
+    ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ILLUM_TEST_TMP="${PROJECT_BINARY_DIR}/test-tmp")
+  illum_defaults(${binary})
+endforeach()
+# The libg3x layer's own tests link libg3x.so only (it contains the other libraries).
+target_link_libraries(g3x_tests PRIVATE illum::g3x GTest::gtest GTest::gtest_main)
+illum_defaults(g3x_tests)
 
 # Mesa's llvmpipe keeps a few allocations of its JIT threads for the life of the process; under
 # the sanitizers, leak checking is off for the processes that create a GL context (memory
@@ -17,53 +41,55 @@ set(ILLUM_GL_TEST_PROPERTIES TIMEOUT 300)
 if(ILLUM_SANITIZE)
   list(APPEND ILLUM_GL_TEST_PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
-
-foreach(binary illum_tests illum_gl_tests)
-  if(binary STREQUAL "illum_tests")
-    add_executable(${binary} ${ILLUM_TEST_SOURCES})
-  else()
-    add_executable(${binary} ${ILLUM_GL_TEST_SOURCES})
-    target_link_libraries(${binary} PRIVATE PkgConfig::EPOXY)
-  endif()
-  target_link_libraries(${binary} PRIVATE illum::core illum::gl GTest::gtest GTest::gtest_main)
-  target_include_directories(${binary} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${binary} PRIVATE
-    ILLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    ILLUM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
-endforeach()
 gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
-
-# The libg3x layer's own tests link libg3x.so only (it contains the other libraries).
-add_executable(g3x_tests ${ILLUM_G3X_TEST_SOURCES})
-target_link_libraries(g3x_tests PRIVATE illum::g3x GTest::gtest GTest::gtest_main)
 gtest_discover_tests(g3x_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
 
-file(GLOB ILLUM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
-foreach(script ${ILLUM_CLI_TESTS})
-  get_filename_component(name ${script} NAME_WE)
-  add_test(NAME cli.${name}
-           COMMAND bash ${script} $<TARGET_FILE:illum> ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_BINARY_DIR}/test-tmp/cli-${name})
-  # The scripts whose processes create GL contexts (see ILLUM_GL_TEST_PROPERTIES).
-  if(name STREQUAL "viewer" OR name STREQUAL "examples" OR name MATCHES "^(g3x|gl|faults|hostile)")
-    set_tests_properties(cli.${name} PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
-  else()
-    set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
+# illum_cli_test(script gl|nogl [timeout]): tests/cli/<script>.sh as the ctest cli.<script>;
+# `gl` for the scripts whose processes create GL contexts (ILLUM_GL_TEST_PROPERTIES).
+function(illum_cli_test name kind)
+  set(timeout 300)
+  if(ARGC GREATER 2)
+    set(timeout ${ARGV2})
   endif()
-endforeach()
-
+  add_test(NAME cli.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh $<TARGET_FILE:illum>
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-tmp/cli-${name})
+  if(kind STREQUAL "gl")
+    set_tests_properties(cli.${name} PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
+  endif()
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${timeout} SKIP_RETURN_CODE 77)
+endfunction()
+illum_cli_test(commands nogl)
+illum_cli_test(interrupt nogl)
+illum_cli_test(progress nogl)
+illum_cli_test(scene_errors nogl)
+illum_cli_test(examples gl)
+illum_cli_test(g3x gl)
+illum_cli_test(g3x_freeglut gl)
+illum_cli_test(g3x_glut gl)
+illum_cli_test(gl_render gl)
+illum_cli_test(viewer gl)
 # The hostile-input and fault scripts run hundreds of processes (slow under the sanitizers).
-set_tests_properties(cli.faults cli.hostile PROPERTIES TIMEOUT 900)
+illum_cli_test(faults gl 900)
+illum_cli_test(hostile gl 900)
 
 # A libg3x program built the CMake way (target_link_libraries(prog illum::g3x)), run headless.
 add_executable(g3x_sphere_cmake ${CMAKE_CURRENT_SOURCE_DIR}/g3x/programs/sphere.c)
 set_target_properties(g3x_sphere_cmake PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
 target_link_libraries(g3x_sphere_cmake PRIVATE illum::g3x)
+illum_defaults(g3x_sphere_cmake)
 add_test(NAME g3x.cmake_build_runs_headless
-         COMMAND ${CMAKE_COMMAND} -E env G3X_SNAPSHOT=${CMAKE_BINARY_DIR}/test-tmp/g3x-cmake.png
+         COMMAND ${CMAKE_COMMAND} -E env G3X_SNAPSHOT=${PROJECT_BINARY_DIR}/test-tmp/g3x-cmake.png
                  $<TARGET_FILE:g3x_sphere_cmake>)
 set_tests_properties(g3x.cmake_build_runs_headless PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
+
+# The portable core configured and built alone, as a project of its own, with every optional
+# layer off and Embree, TBB, assimp and GLFW hidden from CMake (tests/portable/README.md).
+add_test(NAME portable.core_builds_alone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/portable/build_core_alone.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-tmp/portable)
+set_tests_properties(portable.core_builds_alone PROPERTIES TIMEOUT 900)
 
 # Fuzzing: the regression replays of tests/fuzz/regressions/ (one ctest per harness) and, with
 # -DILLUM_FUZZ=ON (`make fuzz`), the libFuzzer harnesses. See tests/fuzz/README.md.

@@ -10,13 +10,15 @@
 #include <stdexcept>
 
 #include "illum/error.h"
-#include "illum/figures.h"
+#include "illum/cpu/figures.h"
 #include "illum/gl/context.h"
 #include "illum/gl/renderer.h"
 #include "illum/image.h"
-#include "illum/output_file.h"
+#include "illum/io/output_file.h"
 #include "illum/scene_file.h"
-#include "illum/render.h"
+#include "illum/cpu/render.h"
+#include "illum/io/image_file.h"
+#include "illum/io/scene_files.h"
 
 namespace illum::app {
 namespace {

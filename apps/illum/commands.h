@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "illum/render.h"
+#include "illum/cpu/render.h"
 
 namespace illum::app {
 

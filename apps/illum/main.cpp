@@ -11,7 +11,7 @@
 #include "commands.h"
 #include "illum/error.h"
 #include "illum/model.h"
-#include "illum/output_file.h"
+#include "illum/io/output_file.h"
 #include "viewer/viewer.h"
 
 namespace {

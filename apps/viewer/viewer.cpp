@@ -18,10 +18,13 @@
 
 #include "illum/error.h"
 #include "illum/gl/renderer.h"
-#include "illum/gl/window.h"
+#include "illum/window/window.h"
 #include "illum/interaction.h"
 #include "illum/scene_file.h"
 #include "illum/transform.h"
+#include "illum/io/image_file.h"
+#include "illum/io/scene_files.h"
+#include "illum/io/snapshot.h"
 #include "input.h"
 #include "panels.h"
 

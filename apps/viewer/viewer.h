@@ -1,6 +1,6 @@
 #pragma once
 // `illum view SCENE.json`: the interactive viewer (GLFW + Dear ImGui) with libg3x's mouse and
-// key conventions (shared/SPEC.md §6).
+// key conventions (docs/model.md §6).
 
 #include <string>
 

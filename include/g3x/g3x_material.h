@@ -1,4 +1,4 @@
-/* g3x_material.h -- g3x_Material, libg3x's glMaterial mapping (shared/SPEC.md §3). */
+/* g3x_material.h -- g3x_Material, libg3x's glMaterial mapping (docs/model.md §3). */
 #ifndef G3X_MATERIAL_H
 #define G3X_MATERIAL_H
 

@@ -1,5 +1,5 @@
 #pragma once
-// The pinhole camera of SPEC §4 and §7: position/target (up = +Z) or spherical coordinates
+// The pinhole camera of model.md §4 and §7: position/target (up = +Z) or spherical coordinates
 // (θ, φ, dist) about the target, gluLookAt/gluPerspective matrices, one ray per pixel centre.
 
 #include <glm/mat4x4.hpp>
@@ -13,7 +13,7 @@ struct Ray {
   glm::vec3 direction;
 };
 
-/// Camera. Default: (5,5,5) looking at the origin, fovy 40°, near 1, far 100 (SPEC §4).
+/// Camera. Default: (5,5,5) looking at the origin, fovy 40°, near 1, far 100 (model.md §4).
 struct Camera {
   glm::vec3 position{5.0f, 5.0f, 5.0f};  ///< eye A
   glm::vec3 target{0.0f, 0.0f, 0.0f};    ///< aimed point
@@ -22,7 +22,7 @@ struct Camera {
   float near = 1.0f;    ///< near clipping distance (along the view axis)
   float far = 100.0f;   ///< far clipping distance (along the view axis)
 
-  /// Camera at target + dist·(cosθ cosφ, sinθ cosφ, sinφ), up = (0,0,sign cos φ) (SPEC §4).
+  /// Camera at target + dist·(cosθ cosφ, sinθ cosφ, sinφ), up = (0,0,sign cos φ) (model.md §4).
   static Camera spherical(float theta, float phi, float dist,
                           glm::vec3 target = glm::vec3(0.0f));
   /// Moves the camera to the given spherical coordinates about its target.

@@ -1,5 +1,5 @@
 #pragma once
-// Float RGB images, their 8-bit conversion (clamp, then round to nearest) and PNG output.
+// Float RGB images and their 8-bit conversion (clamp, then round to nearest); files: io/image_file.h.
 
 #include <cstdint>
 #include <glm/vec3.hpp>
@@ -31,21 +31,10 @@ struct Image8 {
   }
 };
 
-/// One channel to 8 bits: clamp to [0,1], then round to the nearest of 0..255 (SPEC §7).
+/// One channel to 8 bits: clamp to [0,1], then round to the nearest of 0..255 (model.md §7).
 std::uint8_t toByte(float v);
 /// The image in 8 bits; `srgb` applies the sRGB transfer curve first (default off).
 Image8 to8bit(const Image& img, bool srgb = false);
-/// Writes a PNG atomically (temporary file in the same folder, then rename); throws
-/// InputError if the file cannot be written. Nothing is left behind on failure.
-void writePng(const Image8& img, const std::string& path);
-/// Writes a JPEG (quality 1..100, default 95) atomically, like writePng.
-void writeJpeg(const Image8& img, const std::string& path, int quality = 95);
-/// Writes `bytes` to `path` atomically, like writePng (any file format); throws InputError.
-void writeFileAtomically(const std::string& path, const std::string& bytes);
-/// Reads a PNG (or any format stb_image reads, PNM) into 8-bit RGB, as readImageFile
-/// (texture.h) checks it; throws InputError (`path: cannot read image: reason`).
-Image8 readImage8(const std::string& path);
-
 /// Places `src` into `dst` with its top-left corner at (x, y) (clipped).
 void blit(Image& dst, const Image& src, int x, int y);
 

@@ -1,11 +1,10 @@
 #pragma once
-// libg3x's mouse and key conventions for the camera and the light (shared/SPEC.md §6),
+// libg3x's mouse and key conventions for the camera and the light (docs/model.md §6),
 // shared by the viewer and the program API.
 
 #include <string>
 
 #include "illum/camera.h"
-#include "illum/image.h"
 #include "illum/light.h"
 
 namespace illum {
@@ -36,11 +35,4 @@ void panCamera(Camera& c, float dx, float dy, int viewHeight);
 void orbitLight(PointLight& light, float dx, float dy);
 /// Wheel in light mode: the light's distance to the origin ×= 1.05^steps.
 void wheelLight(PointLight& light, double steps);
-/// libg3x's snapshot name `<name>-YYMMDD-HHMM.NN.<ext>` with the first NN (00..99) free in
-/// the current folder.
-std::string snapshotName(const std::string& name, const std::string& ext);
-/// Writes a snapshot under that name, as PNG for ext "png" and JPEG otherwise; returns the
-/// file name. Throws InputError when it cannot be written.
-std::string saveSnapshot(const Image8& img, const std::string& name, const std::string& ext);
-
 }  // namespace illum

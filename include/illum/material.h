@@ -1,6 +1,6 @@
 #pragma once
 // Materials of the course model: a colour and the coefficients {ambi, diff, spec, shine,
-// alpha} in [0,1] (shared/SPEC.md §2, §4), plus the ray-traced coefficients of SPEC §8.
+// alpha} in [0,1] (docs/model.md §2, §4), plus the ray-traced coefficients of model.md §8.
 
 #include <glm/vec3.hpp>
 #include <string>
@@ -11,7 +11,7 @@ namespace illum {
 
 /// A surface material. Defaults are those of the scene format (docs/scene-format.md).
 struct Material {
-  glm::vec3 color{1.0f, 0.0f, 0.0f};  ///< Col^Ω, the object's colour (default red, SPEC §8)
+  glm::vec3 color{1.0f, 0.0f, 0.0f};  ///< Col^Ω, the object's colour (default red, model.md §8)
   float ambi = 0.1f;   ///< ambient coefficient in [0,1] (default 0.1)
   float diff = 0.5f;   ///< diffuse (Lambert) coefficient in [0,1] (default 0.5)
   float spec = 0.5f;   ///< specular coefficient in [0,1] (default 0.5)
@@ -36,7 +36,7 @@ struct Material {
       : color(col), ambi(ambi), diff(diff), spec(spec), shine(shine), alpha(alpha) {}
 };
 
-/// The OpenGL material libg3x's g3x_Material sets (SPEC §3): ambient = ambi·col,
+/// The OpenGL material libg3x's g3x_Material sets (model.md §3): ambient = ambi·col,
 /// diffuse = diff·col, specular = spec·col, shininess = 128·shine, alpha on every colour.
 struct GlMaterial {
   glm::vec3 ambient, diffuse, specular;

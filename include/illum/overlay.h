@@ -1,6 +1,6 @@
 #pragma once
 // Unlit overlays: lines, arrows, points and axes in a flat colour over the lit surfaces
-// (SPEC §4: "switch the light off, draw the lines, switch it back on"). Both renderers draw
+// (model.md §4: "switch the light off, draw the lines, switch it back on"). Both renderers draw
 // them from the same expanded geometry.
 
 #include <glm/vec3.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// A scene: camera, lights, model, background and objects (the scene-file keys of SPEC §8).
+// A scene: camera, lights, model, background and objects (the scene-file keys of model.md §8).
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -40,7 +40,7 @@ struct RaytraceSettings {
   unsigned seed = 0;     ///< seed of the sample positions (default 0; same seed, same image)
 };
 
-/// A whole scene. Defaults are SPEC §4's: default camera, one white light at (5,5,5),
+/// A whole scene. Defaults are model.md §4's: default camera, one white light at (5,5,5),
 /// the course model, black background, white ambient light, no objects.
 struct Scene {
   Camera camera;

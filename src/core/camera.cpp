@@ -1,4 +1,4 @@
-// The pinhole camera (SPEC §4, §7). Matrices follow gluLookAt and gluPerspective exactly,
+// The pinhole camera (model.md §4, §7). Matrices follow gluLookAt and gluPerspective exactly,
 // so the OpenGL renderer and the ray caster see the same picture.
 
 #include "illum/camera.h"
@@ -18,7 +18,7 @@ Camera Camera::spherical(float theta, float phi, float dist, glm::vec3 target) {
 
 void Camera::setSpherical(float theta, float phi, float dist) {
   // pos = target + dist·(cosθ cosφ, sinθ cosφ, sinφ); up = (0,0,±1) by the sign of cos φ
-  // (SPEC §4, libg3x camlight.c).
+  // (model.md §4, libg3x camlight.c).
   const double t = theta, p = phi;
   position = target + dist * glm::vec3(static_cast<float>(std::cos(t) * std::cos(p)),
                                        static_cast<float>(std::sin(t) * std::cos(p)),

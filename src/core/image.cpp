@@ -1,22 +1,14 @@
-// Image conversion and PNG / JPEG output, written atomically (illum/output_file.h).
+// Image conversion to 8 bits and blitting (the files: io/image_file.cpp).
 
 #include "illum/image.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-
-#include <stb_image_write.h>
-
-#include "illum/error.h"
-#include "illum/output_file.h"
-#include "illum/texture.h"
-#include "png_writer.h"
 
 namespace illum {
 
 std::uint8_t toByte(float v) {
-  // Clamp to [0,1] (SPEC §2), then round to the nearest 8-bit value (SPEC §7).
+  // Clamp to [0,1] (model.md §2), then round to the nearest 8-bit value (model.md §7).
   if (!(v > 0.0f)) return 0;  // also maps NaN to 0
   if (v >= 1.0f) return 255;
   return static_cast<std::uint8_t>(std::lround(v * 255.0f));
@@ -26,11 +18,6 @@ namespace {
 float srgbEncode(float c) {
   c = std::clamp(c, 0.0f, 1.0f);
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
-// stb_image_write's callback: appends to a string.
-void appendCallback(void* ctx, void* data, int size) {
-  static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
 }  // namespace
 
@@ -45,28 +32,6 @@ Image8 to8bit(const Image& img, bool srgb) {
       out.rgb[i * 3 + k] = toByte(srgb ? srgbEncode(c[k]) : c[k]);
   }
   return out;
-}
-
-void writeFileAtomically(const std::string& path, const std::string& bytes) {
-  OutputFile out(path);
-  out.write(bytes.data(), bytes.size());
-  out.commit();
-}
-
-void writePng(const Image8& img, const std::string& path) {
-  writeFileAtomically(path, encodePng(img.rgb.data(), img.width, img.height));
-}
-
-void writeJpeg(const Image8& img, const std::string& path, int quality) {
-  std::string bytes;
-  if (!stbi_write_jpg_to_func(appendCallback, &bytes, img.width, img.height, 3, img.rgb.data(), quality))
-    throw InputError(path + ": cannot write file: JPEG encoding failed");
-  writeFileAtomically(path, bytes);
-}
-
-Image8 readImage8(const std::string& path) {
-  // The checked reader (texture.h): regular files only, the size bounded before decoding.
-  return readImageFile(path);
 }
 
 void blit(Image& dst, const Image& src, int x, int y) {

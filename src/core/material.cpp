@@ -1,4 +1,4 @@
-// g3x_Material's glMaterial mapping (libg3x g3x_colors.c; SPEC §3).
+// g3x_Material's glMaterial mapping (libg3x g3x_colors.c; model.md §3).
 
 #include "illum/material.h"
 

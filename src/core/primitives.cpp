@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <tbb/parallel_for.h>
+#include "illum/parallel.h"
 
 namespace illum {
 namespace {
@@ -27,7 +27,7 @@ void addGrid(Mesh& m, int nu, int nv, F f) {
   m.triangles.resize(tBase + 2 * static_cast<std::size_t>(nu) * nv);
   // Rows are independent: fill them in parallel (a million-triangle primitive is common in
   // benchmarks and should not cost more than its BVH).
-  tbb::parallel_for(0, nv + 1, [&](int j) {
+  parallelFor(0, nv + 1, [&](int j) {
     for (int i = 0; i <= nu; ++i) {
       const float u = static_cast<float>(i) / nu, v = static_cast<float>(j) / nv;
       glm::vec3 p, n;

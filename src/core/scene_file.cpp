@@ -1,22 +1,16 @@
-// The JSON scene format (docs/scene-format.md): SPEC §8's keys plus transforms, meshes,
+// The JSON scene format (docs/scene-format.md): model.md §8's keys plus transforms, meshes,
 // generated primitives and the ray-tracer settings. Every key is optional and defaults to
-// the struct defaults of scene.h & co. (which are SPEC §4's values). Every error is an
+// the struct defaults of scene.h & co. (which are model.md §4's values). Every error is an
 // InputError `name:line:column: message` located at the offending value or key.
 
 #include "illum/scene_file.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -28,7 +22,6 @@
 
 #include "core/json_value.h"
 #include "illum/error.h"
-#include "illum/mesh_file.h"
 #include "illum/primitives.h"
 #include "illum/texture.h"
 #include "illum/transform.h"
@@ -95,8 +88,8 @@ const std::vector<const char*> kModels = {"course", "opengl", "phong", "blinn-ph
 // Reads one parsed document into a Scene; `name` prefixes every message.
 class SceneReader {
  public:
-  SceneReader(std::string name, std::string baseDir)
-      : name_(std::move(name)), baseDir_(std::move(baseDir)) {}
+  SceneReader(std::string name, std::string baseDir, const SceneAssets& assets)
+      : name_(std::move(name)), baseDir_(std::move(baseDir)), assets_(assets) {}
 
   Scene read(const Value& root) {
     expectObject(root, "scene");
@@ -129,6 +122,7 @@ class SceneReader {
  private:
   std::string name_;
   std::string baseDir_;
+  const SceneAssets& assets_;
   mutable std::vector<std::string> files_;  ///< textures and meshes read
   mutable std::size_t triangles_ = 0;       ///< of the objects read so far
 
@@ -279,7 +273,7 @@ class SceneReader {
                                        " cannot be combined with \"position\"; give either "
                                        "\"position\" or \"theta\"/\"phi\"/\"dist\"");
     if (spherical) {
-      // SPEC §4's defaults: θ = π/4, φ = asin(1/√3), dist = 5√3, i.e. (5,5,5) about the origin.
+      // model.md §4's defaults: θ = π/4, φ = asin(1/√3), dist = 5√3, i.e. (5,5,5) about the origin.
       float theta = kPi / 4.0f, phi = std::asin(1.0f / std::sqrt(3.0f)),
             dist = 5.0f * std::sqrt(3.0f);
       if (const Value* x = v.find("theta")) theta = number(*x, "theta");
@@ -616,7 +610,7 @@ class SceneReader {
       if (resolutionValue) {
         obj.mesh = makeSphere(radius, resolution);
       } else {
-        // Exact sphere: the unit sphere mapped by worldFromObject (SPEC §8).
+        // Exact sphere: the unit sphere mapped by worldFromObject (model.md §8).
         obj.kind = Object::Kind::Sphere;
         obj.worldFromObject = obj.worldFromObject * scaling(glm::vec3(radius));
       }
@@ -729,9 +723,11 @@ class SceneReader {
   Texture imageTexture(const Value& v, const std::string& field) const {
     const std::string& file = string(v, field);
     if (file.empty()) fail(v.location(), quoted(field) + " must not be empty");
+    if (!assets_.image)
+      fail(v.location(), "cannot load texture " + quoted(file) + ": this program reads no image files");
     try {
       files_.push_back(resolve(file));
-      return loadImageTexture(resolve(file));
+      return assets_.image(resolve(file));
     } catch (const InputError& e) {
       std::string reason = e.what();
       const std::string prefix = resolve(file) + ": ";
@@ -765,12 +761,12 @@ class SceneReader {
   Mesh meshFile(const Value& v) const {
     const std::string& file = string(v, "file");
     if (file.empty()) fail(v.location(), "\"file\" must not be empty");
-    const std::filesystem::path given(file);
-    const std::string resolved =
-        given.is_absolute() ? file : (std::filesystem::path(baseDir_) / given).string();
+    if (!assets_.mesh)
+      fail(v.location(), "cannot load mesh " + quoted(file) + ": this program reads no mesh files");
+    const std::string resolved = resolve(file);
     try {
       files_.push_back(resolved);
-      return loadMesh(resolved);
+      return assets_.mesh(resolved);
     } catch (const InputError& e) {
       // loadMesh says `resolved: reason`; keep the reason only.
       std::string reason = e.what();
@@ -783,77 +779,10 @@ class SceneReader {
 
 }  // namespace
 
-Scene parseScene(const std::string& text, const std::string& name, const std::string& baseDir) {
+Scene parseScene(const std::string& text, const std::string& name, const std::string& baseDir,
+                 const SceneAssets& assets) {
   const Value root = json::parse(text, name);
-  return SceneReader(name, baseDir.empty() ? "." : baseDir).read(root);
-}
-
-namespace {
-std::string megabytes(std::size_t bytes) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f MiB", static_cast<double>(bytes) / (1 << 20));
-  return buf;
-}
-}  // namespace
-
-std::string readInputFile(const std::string& path, std::size_t maxBytes) {
-  const bool stdinput = path == "-";
-  const std::string name = stdinput ? "<stdin>" : path;
-  const auto tooLarge = [&] {
-    return InputError(name + ": larger than the limit of " + megabytes(maxBytes) +
-                      " (--max-input-size raises it)");
-  };
-  int fd = STDIN_FILENO;
-  if (!stdinput) {
-    fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-    if (fd < 0) throw InputError(path + ": cannot read file: " + std::strerror(errno));
-  }
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) {
-    const int err = errno;
-    if (!stdinput) ::close(fd);
-    throw InputError(name + ": cannot read file: " + std::strerror(err));
-  }
-  // Regular files, pipes and standard input only: a device such as /dev/zero never ends.
-  if (!stdinput && !S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
-    ::close(fd);
-    throw InputError(path + ": not a regular file" +
-                     (S_ISDIR(st.st_mode) ? std::string(" (a folder)") : std::string()) +
-                     "; expected a scene file, or - for standard input");
-  }
-  if (!stdinput) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-  if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > maxBytes) {
-    if (!stdinput) ::close(fd);
-    throw tooLarge();
-  }
-  std::string text;
-  std::array<char, 65536> buf;
-  for (;;) {
-    const ssize_t n = ::read(fd, buf.data(), buf.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int err = errno;
-      if (!stdinput) ::close(fd);
-      throw InputError(name + ": cannot read file: " + std::strerror(err));
-    }
-    if (n == 0) break;
-    if (text.size() + static_cast<std::size_t>(n) > maxBytes) {
-      if (!stdinput) ::close(fd);
-      throw tooLarge();
-    }
-    text.append(buf.data(), static_cast<std::size_t>(n));
-  }
-  if (!stdinput) ::close(fd);
-  return text;
-}
-
-Scene loadScene(const std::string& path, std::size_t maxBytes) {
-  const std::string text = readInputFile(path, maxBytes);
-  const bool stdinput = path == "-";
-  std::string baseDir = stdinput ? "." : std::filesystem::path(path).parent_path().string();
-  Scene scene = parseScene(text, stdinput ? "<stdin>" : path, baseDir.empty() ? "." : baseDir);
-  if (!stdinput) scene.sourceFiles.insert(scene.sourceFiles.begin(), path);
-  return scene;
+  return SceneReader(name, baseDir.empty() ? "." : baseDir, assets).read(root);
 }
 
 }  // namespace illum

@@ -8,12 +8,8 @@
 
 #include <string>
 
-#include "gl/shader.h"
+#include "illum/gl/shader.h"
 #include "state.h"
-
-namespace illum::gl::embedded {
-extern const char* const illumination;
-}
 
 namespace illum::g3x {
 namespace {
@@ -48,7 +44,7 @@ void main() {
   }
   vec3 N = normalize(vNormal);
   vec3 v = normalize(-vPosition);
-  if (dot(N, v) < 0.0) N = -N;  // the side facing the viewer is lit (SPEC §7)
+  if (dot(N, v) < 0.0) N = -N;  // the side facing the viewer is lit (model.md §7)
   vec4 L = gl_LightSource[0].position;  // eye space, positional (libg3x: w = 1)
   vec3 w = normalize(L.xyz - vPosition * L.w);
   vec3 c = illum_ambient(ILLUM_MODEL_COURSE, uColor, uAmbi, vec3(1.0));
@@ -67,7 +63,7 @@ struct Course {
 
 std::string stage(const char* body) {
   std::string s = "#version 330 compatibility\n#define ILLUM_FN\n#line 1 1\n";
-  s += illum::gl::embedded::illumination;
+  s += illum::gl::illuminationGlsl();
   s += "\n#line 1 3\n";
   s += body;
   return s;

@@ -1,4 +1,4 @@
-// g3x_Material: libg3x's glMaterial mapping (g3x_colors.c; shared/SPEC.md §3).
+// g3x_Material: libg3x's glMaterial mapping (g3x_colors.c; docs/model.md §3).
 
 #include <epoxy/gl.h>
 

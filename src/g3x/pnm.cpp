@@ -23,6 +23,7 @@
 #include "illum/error.h"
 #include "illum/image.h"
 #include "illum/texture.h"
+#include "illum/io/image_file.h"
 
 namespace {
 

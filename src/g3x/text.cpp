@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "illum/text.h"
+#include "illum/io/text.h"
 #include "state.h"
 
 namespace {

@@ -1,6 +1,6 @@
 // libg3x's window and main loop on illum: a GLFW window with a compatibility-profile context
 // (OpenGL 1.x calls work), or headless through EGL when G3X_SNAPSHOT is set; libg3x's GL state,
-// mouse, keys and controls (shared/SPEC.md §6, shared/LIBG3X.md §1.1, §2, §3).
+// mouse, keys and controls (docs/model.md §6, shared/LIBG3X.md §1.1, §2, §3).
 
 #include <epoxy/gl.h>
 // GLFW after epoxy.
@@ -22,6 +22,8 @@
 #include "illum/gl/context.h"
 #include "illum/image.h"
 #include "illum/interaction.h"
+#include "illum/io/image_file.h"
+#include "illum/io/snapshot.h"
 #include "state.h"
 
 namespace illum::g3x {

@@ -16,22 +16,15 @@
 
 #include "illum/error.h"
 #include "illum/gl/context.h"
-#include "illum/mesh_topology.h"
+#include "gl/mesh_topology.h"
 #include "illum/overlay.h"
 #include "illum/primitives.h"
-#include "illum/screen_culling.h"
+#include "gl/screen_culling.h"
 #include "illum/transform.h"
-#include "shader.h"
+#include "gl/embedded_glsl.h"
+#include "illum/gl/shader.h"
 
 namespace illum::gl {
-namespace embedded {
-extern const char* const mesh_vert;
-extern const char* const mesh_frag;
-extern const char* const sphere_vert;
-extern const char* const sphere_frag;
-extern const char* const overlay_vert;
-extern const char* const overlay_frag;
-}  // namespace embedded
 
 Shading parseShading(const std::string& name) {
   if (name == "per-pixel") return Shading::PerPixel;
@@ -512,7 +505,7 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   r.setFrameUniforms(progs.meshVertex, frame, o, r.clipFromWorld);
   r.setFrameUniforms(progs.meshPixel, frame, o, r.clipFromWorld);  // leaves it bound
   r.bound = &progs.meshPixel;
-  glDisable(GL_CULL_FACE);  // two-sided meshes: the side facing the viewer is lit (SPEC §7)
+  glDisable(GL_CULL_FACE);  // two-sided meshes: the side facing the viewer is lit (model.md §7)
   glDisable(GL_DEPTH_CLAMP);
 }
 

@@ -1,15 +1,13 @@
-#include "shader.h"
+#include "illum/gl/shader.h"
 
 #include <sstream>
 #include <vector>
 
+#include "gl/embedded_glsl.h"
 #include "illum/gl/context.h"
 
 namespace illum::gl {
-namespace embedded {
-extern const char* const illumination;
-extern const char* const lighting;
-}  // namespace embedded
+const char* illuminationGlsl() { return embedded::illumination; }
 
 std::string assembleStage(const char* body, bool withLighting, const char* defines) {
   std::string s = "#version 330 core\n#define ILLUM_FN\n";

@@ -5,7 +5,7 @@
 set -u
 illum=$1 src=$2 tmp=$3
 rm -rf "$tmp" && mkdir -p "$tmp" && cd "$tmp"
-command -v script >/dev/null || { echo "SKIP: script (util-linux) not installed"; exit 0; }
+command -v script >/dev/null || { echo "SKIP: script (util-linux) not installed"; exit 77; }
 fail=0
 cat > slow.json <<'JSON'
 {"raytrace": {"shadows": true, "samples": 4},

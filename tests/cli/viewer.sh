@@ -6,7 +6,7 @@ set -u
 illum=$1 src=$2 tmp=$3
 rm -rf "$tmp" && mkdir -p "$tmp" && cd "$tmp"
 for tool in Xvfb xdotool python3; do
-  command -v $tool >/dev/null || { echo "SKIP: $tool not installed"; exit 0; }
+  command -v $tool >/dev/null || { echo "SKIP: $tool not installed"; exit 77; }
 done
 fail=0
 scene="$src/scenes/primitives.json"

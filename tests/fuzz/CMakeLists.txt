@@ -13,17 +13,18 @@
 option(ILLUM_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang)" OFF)
 
 set(ILLUM_FUZZ_HARNESSES fuzz_scene fuzz_scene_gen fuzz_scene_gl fuzz_mesh fuzz_image fuzz_g3x)
-set(ILLUM_FUZZ_LIBS_fuzz_scene illum::core)
-set(ILLUM_FUZZ_LIBS_fuzz_scene_gen illum::core)
-set(ILLUM_FUZZ_LIBS_fuzz_scene_gl illum::core illum::gl)
-set(ILLUM_FUZZ_LIBS_fuzz_mesh illum::core)
-set(ILLUM_FUZZ_LIBS_fuzz_image illum::core illum::g3x)
+set(ILLUM_FUZZ_LIBS_fuzz_scene illum::cpu)
+set(ILLUM_FUZZ_LIBS_fuzz_scene_gen illum::cpu)
+set(ILLUM_FUZZ_LIBS_fuzz_scene_gl illum::cpu illum::gl)
+set(ILLUM_FUZZ_LIBS_fuzz_mesh illum::cpu)
+set(ILLUM_FUZZ_LIBS_fuzz_image illum::io illum::g3x)
 set(ILLUM_FUZZ_LIBS_fuzz_g3x illum::g3x)
 
 function(illum_fuzz_target target harness)
   target_link_libraries(${target} PRIVATE ${ILLUM_FUZZ_LIBS_${harness}})
+  illum_defaults(${target})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${target} PRIVATE ILLUM_FUZZ_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes")
+  target_compile_definitions(${target} PRIVATE ILLUM_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 endfunction()
 
 foreach(harness ${ILLUM_FUZZ_HARNESSES})
@@ -36,7 +37,7 @@ foreach(harness ${ILLUM_FUZZ_HARNESSES})
   # Under the sanitizers (make asan): the leak suppressions of third-party libraries; the
   # processes of the GL replay create GL contexts, where leak checking is off as for the other
   # GL tests (Mesa keeps allocations for the life of the process).
-  set(environment "ILLUM_FUZZ_TMP=${CMAKE_BINARY_DIR}/test-tmp"
+  set(environment "ILLUM_FUZZ_TMP=${PROJECT_BINARY_DIR}/test-tmp"
                   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   if(ILLUM_SANITIZE AND harness STREQUAL "fuzz_scene_gl")
     list(APPEND environment "ASAN_OPTIONS=detect_leaks=0")

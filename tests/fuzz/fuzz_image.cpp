@@ -15,6 +15,7 @@
 #include "g3x/g3x_pnm.h"
 #include "illum/image.h"
 #include "illum/texture.h"
+#include "illum/io/image_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > (1u << 20)) return 0;

@@ -11,8 +11,8 @@
 
 #include "fuzz_common.h"
 #include "illum/mesh.h"
-#include "illum/mesh_file.h"
-#include "illum/render.h"
+#include "illum/io/mesh_file.h"
+#include "illum/cpu/render.h"
 #include "illum/scene.h"
 
 namespace {

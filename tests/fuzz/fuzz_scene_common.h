@@ -20,10 +20,11 @@
 #include <string>
 
 #include "fuzz_common.h"
-#include "illum/figures.h"
-#include "illum/render.h"
+#include "illum/cpu/figures.h"
+#include "illum/cpu/render.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
+#include "illum/io/scene_files.h"
 
 #ifndef ILLUM_FUZZ_SCENE_DIR
 #define ILLUM_FUZZ_SCENE_DIR "."
@@ -57,7 +58,7 @@ inline bool asksForHugeTessellation(const std::string& text) {
 inline bool parseSceneText(const std::string& text, illum::Scene& scene) {
   if (asksForHugeTessellation(text)) return false;
   return expectingInputErrors(
-      [&] { scene = illum::parseScene(text, "fuzz.json", sceneDir()); });
+      [&] { scene = illum::parseScene(text, "fuzz.json", sceneDir(), illum::fileAssets()); });
 }
 
 /// Bounds the work of a parsed scene (see above); false when it is too large to render.

@@ -9,7 +9,7 @@
 
 #include "illum/image.h"
 #include "illum/overlay.h"
-#include "illum/render.h"
+#include "illum/render_options.h"
 #include "illum/scene.h"
 
 namespace illum::gl {

@@ -5,7 +5,7 @@
 // verbatim in its shaders. Rules inside: no swizzles, `0.0f` style literals, no struct
 // constructors, no texture sampling, no recursion, pow(0, s) guarded.
 //
-// Conventions (shared/SPEC.md §1): every vector is a unit vector in one common frame.
+// Conventions (docs/model.md §1): every vector is a unit vector in one common frame.
 //   N : surface normal at P, already turned towards the viewer
 //   w : direction from P towards the light (P -> L)
 //   v : direction from P towards the viewer, v = -u (u is the direction of observation)
@@ -13,8 +13,8 @@
 // Each function returns one term so that a caller can switch any of them off.
 
 // The models, as in the scene-file key "model".
-const int ILLUM_MODEL_COURSE = 0;       // the course's model (SPEC §2), the default
-const int ILLUM_MODEL_OPENGL = 1;       // fixed-function OpenGL as libg3x sets it (SPEC §3)
+const int ILLUM_MODEL_COURSE = 0;       // the course's model (model.md §2), the default
+const int ILLUM_MODEL_OPENGL = 1;       // fixed-function OpenGL as libg3x sets it (model.md §3)
 const int ILLUM_MODEL_PHONG = 2;        // textbook Phong: (v.w_r)^(128 shine), local viewer
 const int ILLUM_MODEL_BLINN_PHONG = 3;  // textbook Blinn-Phong: (N.H)^(128 shine), local viewer
 
@@ -25,7 +25,7 @@ const int ILLUM_SPECULAR = 4;
 const int ILLUM_ALL_COMPONENTS = 7;
 
 // OpenGL's default global ambient light GL_LIGHT_MODEL_AMBIENT = (0.2, 0.2, 0.2, 1),
-// never changed by libg3x (SPEC §3).
+// never changed by libg3x (model.md §3).
 const float ILLUM_GL_GLOBAL_AMBIENT = 0.2f;
 
 // x^e for x >= 0 without pow(0, e), which GLSL leaves undefined; 0^0 is taken as 1
@@ -38,13 +38,13 @@ ILLUM_FN float illum_pow(float x, float e) {
   return pow(x, e);
 }
 
-// The course's highlight exponent 1/(1-shine) (SPEC §2): 0.2 -> 1.25, 0.5 -> 2, 0.8 -> 5,
+// The course's highlight exponent 1/(1-shine) (model.md §2): 0.2 -> 1.25, 0.5 -> 2, 0.8 -> 5,
 // 0.99 -> 100. Only meaningful for shine < 1; see illum_course_highlight for shine = 1.
 ILLUM_FN float illum_course_exponent(float shine) {
   return 1.0f / (1.0f - shine);
 }
 
-// The course's highlight falloff (v.w_r)^(1/(1-shine)) for c = v.w_r = -u.w_r (SPEC §2).
+// The course's highlight falloff (v.w_r)^(1/(1-shine)) for c = v.w_r = -u.w_r (model.md §2).
 // Zero where c <= 0. Limit shine -> 1 (documented choice): x^inf is 1 at x = 1 and 0 below,
 // so for shine >= 1 the highlight is a single direction of weight 1 (exactly along w_r) and
 // vanishes everywhere else; finite, never NaN or infinity.
@@ -57,7 +57,7 @@ ILLUM_FN float illum_course_highlight(float c, float shine) {
   return illum_pow(c, illum_course_exponent(shine));
 }
 
-// OpenGL's shininess exponent as g3x_Material sets it: GL_SHININESS = 128 * shine (SPEC §3).
+// OpenGL's shininess exponent as g3x_Material sets it: GL_SHININESS = 128 * shine (model.md §3).
 ILLUM_FN float illum_gl_shininess(float shine) {
   return 128.0f * shine;
 }
@@ -69,23 +69,23 @@ ILLUM_FN vec3 illum_mirror(vec3 N, vec3 w) {
 }
 
 // Ambient term, counted once per point (not per light).
-//   course, phong, blinn-phong: ambi * Col^Ω * sceneAmbient (SPEC §2 ①, §7: white by default)
+//   course, phong, blinn-phong: ambi * Col^Ω * sceneAmbient (model.md §2 ①, §7: white by default)
 //   opengl: the global part only, 0.2 * ambi * col; each light adds La * ambi * col in
-//   illum_light_ambient (SPEC §3).
+//   illum_light_ambient (model.md §3).
 ILLUM_FN vec3 illum_ambient(int model, vec3 col, float ambi, vec3 sceneAmbient) {
   if (model == ILLUM_MODEL_OPENGL) return ILLUM_GL_GLOBAL_AMBIENT * ambi * col;
   return ambi * col * sceneAmbient;
 }
 
 // The per-light ambient of the OpenGL variant: La * ambi * col (zero in the other models,
-// where a light's ambient colour is not used, SPEC §7).
+// where a light's ambient colour is not used, model.md §7).
 ILLUM_FN vec3 illum_light_ambient(int model, vec3 col, float ambi, vec3 La) {
   if (model == ILLUM_MODEL_OPENGL) return La * ambi * col;
   return vec3(0.0f);
 }
 
 // Diffuse (Lambert) term for one light: diff * (N.w) * Col^Ω * Ld, zero where N.w <= 0
-// (light below the horizon). The same in every model (SPEC §2 ②, §3).
+// (light below the horizon). The same in every model (model.md §2 ②, §3).
 ILLUM_FN vec3 illum_diffuse(vec3 N, vec3 w, vec3 col, float diff, vec3 Ld) {
   float nw = dot(N, w);
   if (nw <= 0.0f) return vec3(0.0f);
@@ -93,9 +93,9 @@ ILLUM_FN vec3 illum_diffuse(vec3 N, vec3 w, vec3 col, float diff, vec3 Ld) {
 }
 
 // Specular term for one light; zero where N.w <= 0 in every model.
-//   course     : spec * shine * (v.w_r)^(1/(1-shine)) * Ls          (SPEC §2 ③, untinted)
+//   course     : spec * shine * (v.w_r)^(1/(1-shine)) * Ls          (model.md §2 ③, untinted)
 //   opengl     : spec * col * (N.H)^(128 shine) * Ls, H = normalize(w + v), v = (0,0,1) in
-//                eye space, i.e. the infinite viewer the caller passes in  (SPEC §3, tinted)
+//                eye space, i.e. the infinite viewer the caller passes in  (model.md §3, tinted)
 //   phong      : spec * (v.w_r)^(128 shine) * Ls                      (untinted)
 //   blinn-phong: spec * (N.H)^(128 shine) * Ls                        (untinted)
 ILLUM_FN vec3 illum_specular(int model, vec3 N, vec3 w, vec3 v, vec3 col, float spec,
@@ -137,7 +137,7 @@ ILLUM_FN vec3 illum_view_vector(int model, vec3 toEyeLocal, vec3 toEyeInfinite) 
   return toEyeLocal;
 }
 
-// Final colour: clamped to [0,1] per channel (SPEC §2); no gamma.
+// Final colour: clamped to [0,1] per channel (model.md §2); no gamma.
 ILLUM_FN vec3 illum_clamp_color(vec3 c) {
   return clamp(c, vec3(0.0f), vec3(1.0f));
 }

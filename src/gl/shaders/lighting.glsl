@@ -41,7 +41,7 @@ vec3 shade(vec3 P, vec3 N) {
   return c;
 }
 
-// N turned towards the viewer (SPEC §7: surfaces are lit on the side facing the viewer).
+// N turned towards the viewer (model.md §7: surfaces are lit on the side facing the viewer).
 vec3 faceViewer(vec3 N, vec3 P) {
   if (dot(N, uEye - P) < 0.0) return -N;
   return N;

@@ -1,0 +1,28 @@
+# illum::core, the portable core: the model and everything needed to state a scene and light it
+# (GLM and the standard library only; it compiles with emscripten). TBB is optional, for
+# illum::parallelFor.
+add_library(illum_core STATIC
+  camera.cpp          # the camera: spherical position, fovy, pixel rays
+  image.cpp           # float and 8-bit images, clamping and rounding
+  interaction.cpp     # libg3x's mouse conventions: orbit, zoom, pan, light moves
+  json_value.cpp      # a JSON reader that keeps line:column for every value
+  material.cpp        # materials and their OpenGL mapping
+  mesh.cpp            # triangle meshes
+  model.cpp           # the four illumination models over a scene's lights
+  overlay.cpp         # lines, arrows and points drawn over a picture
+  parallel.cpp        # illum::parallelFor
+  primitives.cpp      # generated spheres, cubes, tori, planes...
+  scene.cpp           # scenes: objects, lights, camera
+  scene_file.cpp      # the JSON scene format
+  texture.cpp         # texture sampling
+  transform.cpp)      # object transforms
+add_library(illum::core ALIAS illum_core)
+illum_defaults(illum_core)
+target_include_directories(illum_core
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(illum_core PUBLIC glm::glm)
+if(ILLUM_WITH_TBB)
+  target_link_libraries(illum_core PRIVATE TBB::tbb)
+  target_compile_definitions(illum_core PRIVATE ILLUM_WITH_TBB=1)
+endif()

@@ -1,0 +1,352 @@
+// The CPU reference renderer: one primary ray through each pixel centre (model.md §7), Embree
+// for the nearest hit, the scene's model for the colour; shadows, mirrors and refraction
+// (Whitted) and stratified supersampling when the scene asks. Tiles over all cores (TBB).
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <atomic>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <glm/geometric.hpp>
+
+#include "embree_scene.h"
+#include "optics.h"
+#include "illum/error.h"
+#include "illum/cpu/render.h"
+#include "overlay_raster.h"
+#include "progress.h"
+
+namespace illum {
+namespace {
+
+constexpr int kTile = 16;
+constexpr int kMaxLightsOnStack = 64;  // more lights fall back to a heap buffer
+// Mirror and refraction rays traced for one sample at most. A tree where every hit both
+// reflects and refracts doubles at each level: 4096 rays hold every tree of depth <= 11 whole
+// (the default depth is 5), and keep depth 1000 between two glass panes from running for ever.
+// Beyond it a branch contributes nothing (docs/raytracing.md).
+constexpr int kMaxSecondaryRays = 4096;
+
+struct Frame {
+  const Scene& scene;
+  const cpu::EmbreeScene& embree;
+  ShadingContext ctx;
+  glm::vec3 forward;
+  int width, height;          ///< of the whole picture
+  int y0 = 0;                 ///< first row of the band being rendered (img and depth hold the band)
+  std::vector<float>* depth;  ///< eye-space depth per pixel of the band, for overlays (or nullptr)
+  bool whitted;               ///< shadows or mirrors or refraction somewhere in the scene
+  int samples;                ///< per pixel
+};
+
+// A small deterministic generator (PCG-style hash), seeded per pixel and sample so that an
+// image depends only on the scene and raytrace.seed, not on the thread schedule.
+// It also carries the sample's budget of secondary rays (kMaxSecondaryRays).
+struct Rng {
+  std::uint64_t state;
+  int raysLeft = kMaxSecondaryRays;
+  Rng(std::uint64_t pixel, std::uint64_t sample, std::uint64_t seed)
+      : state((pixel * 0x9E3779B97F4A7C15ull) ^ (sample * 0xBF58476D1CE4E5B9ull) ^ (seed * 0x94D049BB133111EBull)) {
+    next();
+  }
+  std::uint32_t next() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    std::uint32_t x = static_cast<std::uint32_t>(((state >> 18u) ^ state) >> 27u);
+    const std::uint32_t rot = static_cast<std::uint32_t>(state >> 59u);
+    return (x >> rot) | (x << ((32u - rot) & 31u));
+  }
+  float uniform() { return (next() >> 8) * (1.0f / 16777216.0f); }  // [0,1)
+};
+
+// The visible fraction of each light from P (1 or 0 for a point light, the fraction of
+// unoccluded stratified samples on the disc a spherical light shows to P otherwise).
+// N is the shading normal: a light below its horizon contributes no diffuse or specular
+// term in any model, so no shadow ray is traced towards it.
+void lightVisibility(const Frame& f, glm::vec3 P, glm::vec3 N, glm::vec3 Ng, Rng& rng, float* vis) {
+  const std::vector<PointLight>& lights = f.scene.lights;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const PointLight& L = lights[i];
+    const int n = L.radius > 0.0f ? std::max(1, L.samples) : 1;
+    const glm::vec3 toL = L.position - P;
+    const float dist = glm::length(toL);
+    if (dist <= 0.0f) {
+      vis[i] = 1.0f;
+      continue;
+    }
+    if (glm::dot(N, toL) <= -L.radius) {
+      vis[i] = 0.0f;
+      continue;
+    }
+    const glm::vec3 w = toL / dist;
+    glm::vec3 a(0.0f), b(0.0f);
+    if (n > 1) {
+      const glm::vec3 helper = std::abs(w.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+      a = glm::normalize(glm::cross(w, helper));
+      b = glm::cross(w, a);
+    }
+    const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<float>(n))));
+    int seen = 0;
+    for (int k = 0; k < n; ++k) {
+      glm::vec3 target = L.position;
+      if (n > 1) {
+        // Stratified over the disc: cell (k % cols, k / cols) of a square, mapped to the
+        // disc by polar coordinates (concentric-ish: sqrt for uniform area).
+        const float u = ((k % cols) + rng.uniform()) / cols, v = ((k / cols) + rng.uniform()) / cols;
+        const float r = L.radius * std::sqrt(u), phi = 6.2831853f * std::min(v, 0.999999f);
+        target += r * (std::cos(phi) * a + std::sin(phi) * b);
+      }
+      const glm::vec3 o = cpu::leaveSurface(P, Ng, target - P);
+      const glm::vec3 d = target - o;
+      const float len = glm::length(d);
+      if (len <= 0.0f || !f.embree.occluded(Ray{o, d / len}, 0.0f, len * (1.0f - 1e-6f))) ++seen;
+    }
+    vis[i] = static_cast<float>(seen) / static_cast<float>(n);
+  }
+}
+
+glm::vec3 traceRay(const Frame& f, const Ray& ray, int depth, Rng& rng);
+
+// The material and normal at a hit once textures, bump maps and normal maps are applied: the
+// texture multiplies the colour; a bump map tilts N by the height's gradient along the
+// tangent frame, N' = normalize(N − s (h_u T + h_v B)); a normal map replaces N by
+// T n_x + B n_y + N n_z with n = 2·rgb − 1 (tangent space, T = ∂P/∂u, B = N × T).
+void applyDetail(const Material& m, const cpu::SurfaceHit& hit, Material& out, glm::vec3& N) {
+  out = m;
+  if (m.texture.present()) out.color = m.color * m.texture.sample(hit.uv);
+  if (!m.bump.present() && !m.normalMap.present()) return;
+  glm::vec3 T = hit.tangent - glm::dot(hit.tangent, N) * N;  // Gram-Schmidt against N
+  const float lt = glm::length(T);
+  if (lt < 1e-6f) return;  // no tangent frame here (a pole): the normal stays
+  T /= lt;
+  const glm::vec3 B = glm::cross(N, T);
+  if (m.normalMap.present()) {
+    const glm::vec3 n = 2.0f * m.normalMap.sample(hit.uv) - 1.0f;
+    const glm::vec3 p = n.x * T + n.y * B + n.z * N;
+    if (glm::length(p) > 0.0f) N = glm::normalize(p);
+  }
+  if (m.bump.present()) {
+    const glm::vec2 g = m.bumpScale * m.bump.heightGradient(hit.uv);
+    N = glm::normalize(N - g.x * T - g.y * B);
+  }
+}
+
+// Colour at a hit: the model's local colour (with shadows when asked), plus
+// kr × (colour seen along the mirror direction) + kt × (colour seen along the refracted
+// direction) — Whitted's formula (model.md §8).
+glm::vec3 shadeHit(const Frame& f, const Ray& ray, const cpu::SurfaceHit& hit, int depth, Rng& rng) {
+  const Object& obj = f.scene.objects[hit.object];
+  // Light the side facing the viewer (model.md §7).
+  const bool backFacing = glm::dot(hit.normal, ray.direction) > 0.0f;
+  glm::vec3 N = backFacing ? -hit.normal : hit.normal;
+  std::optional<Material> detailed;  // only materials with surface detail are copied
+  if (obj.material.hasDetail()) applyDetail(obj.material, hit, detailed.emplace(), N);
+  const Material& m = detailed ? *detailed : obj.material;
+  if (!f.whitted) return shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights);
+
+  glm::vec3 color;
+  if (f.scene.raytrace.shadows && !f.scene.lights.empty()) {
+    float stackVis[kMaxLightsOnStack];
+    std::vector<float> heapVis;
+    float* vis = stackVis;
+    if (f.scene.lights.size() > kMaxLightsOnStack) {
+      heapVis.resize(f.scene.lights.size());
+      vis = heapVis.data();
+    }
+    lightVisibility(f, hit.position, N, hit.geometricNormal, rng, vis);
+    color = shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights, vis);
+  } else {
+    color = shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights);
+  }
+  if (depth >= f.scene.raytrace.depth || (m.reflection <= 0.0f && m.transparency <= 0.0f)) return color;
+
+  const glm::vec3 d = ray.direction;
+  const glm::vec3 mirror = cpu::mirrorDirection(d, N);
+  // Entering the object when the ray meets its outside (geometric normal against the ray);
+  // outside is a medium of index 1.
+  const bool entering = glm::dot(hit.geometricNormal, d) < 0.0f;
+  const float nFrom = entering ? 1.0f : m.ior, nTo = entering ? m.ior : 1.0f;
+  glm::vec3 refracted = mirror;  // under total internal reflection, the mirror direction
+  const bool tir = !cpu::refractDirection(d, N, nFrom / nTo, refracted);
+  float kr = m.reflection, kt = m.transparency;
+  if (m.fresnel && kt > 0.0f) {
+    // Schlick weighting (a documented switch): the reflected share of kt goes to the mirror.
+    const float R = tir ? 1.0f : cpu::schlick(d, N, nFrom, nTo);
+    kr += kt * R;
+    kt *= 1.0f - R;
+  }
+  if (kr > 0.0f && rng.raysLeft > 0) {
+    --rng.raysLeft;
+    const Ray r{cpu::leaveSurface(hit.position, hit.geometricNormal, mirror), mirror};
+    color += kr * traceRay(f, r, depth + 1, rng);
+  }
+  if (kt > 0.0f && rng.raysLeft > 0) {
+    --rng.raysLeft;
+    const Ray r{cpu::leaveSurface(hit.position, hit.geometricNormal, refracted), refracted};
+    color += kt * traceRay(f, r, depth + 1, rng);
+  }
+  return color;
+}
+
+// A secondary ray: the colour of the first surface it meets, or the background.
+glm::vec3 traceRay(const Frame& f, const Ray& ray, int depth, Rng& rng) {
+  cpu::SurfaceHit hit;
+  if (!f.embree.intersect(ray, 0.0f, std::numeric_limits<float>::infinity(), hit))
+    return f.scene.background;
+  return shadeHit(f, ray, hit, depth, rng);
+}
+
+// A primary ray through image point (x, y): clipped by depth along the view axis against
+// the near and far planes, as OpenGL does.
+bool primaryRay(const Frame& f, float x, float y, Ray& ray, float& tnear, float& tfar) {
+  const Camera& cam = f.scene.camera;
+  ray = cam.rayThrough(x, y, f.width, f.height);
+  const float cosAxis = glm::dot(ray.direction, f.forward);
+  if (cosAxis <= 0.0f) return false;
+  tnear = cam.near / cosAxis;
+  tfar = cam.far / cosAxis;
+  return true;
+}
+
+// Pixels [i0, i0+n) of row j (n <= 8) at one sample through each centre, traced as one
+// Embree packet.
+void shadeSpan(const Frame& f, Image& img, int i0, int n, int j) {
+  Ray rays[8];
+  float tnear[8], tfar[8];
+  int valid[8];
+  for (int k = 0; k < 8; ++k) {
+    valid[k] = 0;
+    tnear[k] = 0.0f;
+    tfar[k] = -1.0f;
+    rays[k] = Ray{f.scene.camera.position, f.forward};
+    if (k < n) valid[k] = primaryRay(f, i0 + k + 0.5f, j + 0.5f, rays[k], tnear[k], tfar[k]);
+  }
+  cpu::SurfaceHit hits[8];
+  bool found[8];
+  f.embree.intersect8(rays, tnear, tfar, valid, hits, found);
+  for (int k = 0; k < n; ++k) {
+    const std::size_t pixel = static_cast<std::size_t>(j) * f.width + i0 + k;
+    Rng rng(pixel, 0, f.scene.raytrace.seed);
+    img.at(i0 + k, j - f.y0) = found[k] ? shadeHit(f, rays[k], hits[k], 0, rng) : f.scene.background;
+    if (f.depth)
+      (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] = found[k] ? hits[k].t * glm::dot(rays[k].direction, f.forward)
+                                   : std::numeric_limits<float>::infinity();
+  }
+}
+
+// Pixel (i, j) with several stratified samples: an a × b grid of cells over the pixel, one
+// jittered sample in each of the first `samples` cells; the clamped colours are averaged.
+void shadeSupersampled(const Frame& f, Image& img, int i, int j) {
+  const int n = f.samples;
+  const int a = std::max(1, static_cast<int>(std::floor(std::sqrt(static_cast<float>(n)))));
+  const int b = (n + a - 1) / a;
+  const std::size_t pixel = static_cast<std::size_t>(j) * f.width + i;
+  glm::vec3 sum(0.0f);
+  for (int s = 0; s < n; ++s) {
+    Rng rng(pixel, static_cast<std::uint64_t>(s) + 1, f.scene.raytrace.seed);
+    const float x = i + ((s % a) + rng.uniform()) / a, y = j + ((s / a) + rng.uniform()) / b;
+    Ray ray;
+    float tnear = 0, tfar = 0;
+    cpu::SurfaceHit hit;
+    glm::vec3 c = f.scene.background;
+    if (primaryRay(f, x, y, ray, tnear, tfar) && f.embree.intersect(ray, tnear, tfar, hit))
+      c = shadeHit(f, ray, hit, 0, rng);
+    sum += glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
+  }
+  img.at(i, j - f.y0) = sum / static_cast<float>(n);
+  if (f.depth) {  // overlays are depth-tested against the surface seen at the pixel centre
+    Ray ray;
+    float tnear = 0, tfar = 0;
+    cpu::SurfaceHit hit;
+    const bool ok = primaryRay(f, i + 0.5f, j + 0.5f, ray, tnear, tfar) && f.embree.intersect(ray, tnear, tfar, hit);
+    (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] = ok ? hit.t * glm::dot(ray.direction, f.forward) : std::numeric_limits<float>::infinity();
+  }
+}
+
+bool needsWhitted(const Scene& s) {
+  if (s.raytrace.shadows && !s.lights.empty()) return true;
+  if (s.raytrace.depth <= 0) return false;
+  for (const Object& o : s.objects)
+    if (o.material.reflection > 0.0f || o.material.transparency > 0.0f) return true;
+  return false;
+}
+
+}  // namespace
+
+void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
+                 const std::function<void(Image& band, int y0)>& sink) {
+  if (options.width <= 0 || options.height <= 0)
+    throw InputError("image size must be positive, got " + std::to_string(options.width) + "x" +
+                     std::to_string(options.height));
+  const int samples = options.samples.value_or(scene.raytrace.samples);
+  if (samples < 1 || samples > 65536)
+    throw InputError("samples per pixel must be in [1, 65536], got " + std::to_string(samples));
+  if (bandRows <= 0) bandRows = options.height;
+  bandRows = std::min(bandRows, options.height);
+  const cpu::EmbreeScene embree(scene);
+  std::vector<float> depth;
+  Frame f{scene, embree, {}, scene.camera.forward(), options.width, options.height, 0,
+          scene.overlays.empty() ? nullptr : &depth, needsWhitted(scene), samples};
+  f.ctx.model = options.model.value_or(scene.model);
+  f.ctx.components = options.components;
+  f.ctx.sceneAmbient = scene.ambient;
+  f.ctx.infiniteViewer = -f.forward;  // OpenGL's V = (0,0,1) in eye space, in world space
+
+  const int tilesX = (options.width + kTile - 1) / kTile;
+  const auto tileRows = [](int rows) { return (rows + kTile - 1) / kTile; };
+  std::size_t totalTiles = 0;
+  for (int y0 = 0; y0 < options.height; y0 += bandRows)
+    totalTiles += static_cast<std::size_t>(tilesX) * tileRows(std::min(bandRows, options.height - y0));
+  std::atomic<bool> cancelled{false};
+  const OverlayGeometry overlays = overlayGeometry(scene.overlays);
+  cpu::Progress progress(totalTiles, options.progress);
+  Image img;
+  for (int y0 = 0; y0 < options.height; y0 += bandRows) {
+    const int rows = std::min(bandRows, options.height - y0);
+    if (img.height != rows || img.pixels.size() != static_cast<std::size_t>(options.width) * rows)
+      img = Image(options.width, rows);  // (the sink may have moved the last band away)
+    if (f.depth) depth.assign(static_cast<std::size_t>(options.width) * rows, 0.0f);
+    f.y0 = y0;
+    const std::size_t tiles = static_cast<std::size_t>(tilesX) * tileRows(rows);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t t = r.begin(); t != r.end(); ++t) {
+                          if (cancelled.load(std::memory_order_relaxed)) return;
+                          if (options.cancelled && options.cancelled()) {
+                            cancelled = true;
+                            return;
+                          }
+                          const int tx = static_cast<int>(t % tilesX) * kTile;
+                          const int ty = y0 + static_cast<int>(t / tilesX) * kTile;
+                          const int x1 = std::min(tx + kTile, options.width);
+                          const int y1 = std::min(ty + kTile, y0 + rows);
+                          for (int j = ty; j < y1; ++j) {
+                            if (f.samples > 1) {
+                              for (int i = tx; i < x1; ++i) shadeSupersampled(f, img, i, j);
+                            } else {
+                              for (int i = tx; i < x1; i += 8)
+                                shadeSpan(f, img, i, std::min(8, x1 - i), j);
+                            }
+                          }
+                          progress.advance();
+                        }
+                      });
+    if (cancelled) throw Interrupted();
+    // Overlays over the band, depth-tested against its surfaces (they are clipped to the
+    // picture first, so each band costs at most a pass along every line).
+    if (!scene.overlays.empty()) cpu::rasterizeOverlay(img, depth, scene.camera, overlays, options.height, y0);
+    sink(img, y0);
+  }
+}
+
+Image render(const Scene& scene, const RenderOptions& options) {
+  Image out;
+  renderBands(scene, options, options.height, [&out](Image& band, int) { out = std::move(band); });
+  return out;
+}
+
+}  // namespace illum

@@ -1,0 +1,28 @@
+# illum::gl: the OpenGL 3.3 renderer (the shared formulas compiled as GLSL), headless contexts
+# through EGL, and its CPU-side culling of large meshes.
+set(glsl_sources
+  ${PROJECT_SOURCE_DIR}/include/illum/shading/illumination.glsl
+  shaders/lighting.glsl shaders/mesh_vert.glsl shaders/mesh_frag.glsl shaders/sphere_vert.glsl
+  shaders/sphere_frag.glsl shaders/overlay_vert.glsl shaders/overlay_frag.glsl)
+list(TRANSFORM glsl_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ REGEX "^shaders/")
+set(embedded ${PROJECT_BINARY_DIR}/generated/gl/embedded_glsl.cpp)
+set(embedded_header ${PROJECT_BINARY_DIR}/generated/gl/embedded_glsl.h)
+string(REPLACE ";" "|" glsl_arg "${glsl_sources}")
+add_custom_command(
+  OUTPUT ${embedded} ${embedded_header}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded} -DHEADER=${embedded_header}
+          -DINPUTS=${glsl_arg} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${glsl_sources} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding the GLSL sources" VERBATIM)
+add_library(illum_gl STATIC
+  context_egl.cpp     # headless OpenGL through EGL (surfaceless Mesa or a GPU)
+  frame_memory.cpp    # the allocator setting for big frames
+  mesh_topology.cpp   # whether a mesh bounds a solid (exact back-face culling)
+  renderer.cpp        # the renderer: programs, meshes, framebuffers, renderGl
+  screen_culling.cpp  # the CPU-side culling of meshes larger than the picture
+  shader.cpp          # shader programs assembled around illumination.glsl
+  ${embedded})
+add_library(illum::gl ALIAS illum_gl)
+illum_defaults(illum_gl)
+target_include_directories(illum_gl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(illum_gl PUBLIC illum::core PkgConfig::EPOXY PRIVATE TBB::tbb)
