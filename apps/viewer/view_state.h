@@ -7,7 +7,7 @@
 #include <string>
 
 #include "illum/gl/renderer.h"
-#include "illum/cpu/picker.h"
+#include "illum/picker.h"
 #include "illum/scene.h"
 
 namespace illum::viewer {

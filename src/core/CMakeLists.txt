@@ -5,12 +5,14 @@ add_library(illum_core STATIC
   camera.cpp          # the camera: spherical position, fovy, pixel rays
   image.cpp           # float and 8-bit images, clamping and rounding
   interaction.cpp     # libg3x's mouse conventions: orbit, zoom, pan, light moves
+  intersect.cpp       # exact ray/sphere and ray/triangle intersections
   json_value.cpp      # a JSON reader that keeps line:column for every value
   material.cpp        # materials and their OpenGL mapping
   mesh.cpp            # triangle meshes
   model.cpp           # the four illumination models over a scene's lights
   overlay.cpp         # lines, arrows and points drawn over a picture
   parallel.cpp        # illum::parallelFor
+  picker.cpp          # which surface point a ray meets (the viewer's probe)
   primitives.cpp      # generated spheres, cubes, tori, planes...
   scene.cpp           # scenes: objects, lights, camera
   scene_file.cpp      # the JSON scene format

@@ -4,7 +4,6 @@ add_library(illum_cpu STATIC
   embree_scene.cpp    # the scene in Embree: exact spheres, triangle meshes
   figures.cpp         # the course's figures: shine, decomposition, falloff plot
   overlay_raster.cpp  # overlays drawn into the CPU renderer's pictures
-  picker.cpp          # which surface point a ray meets (the viewer's probe)
   progress.cpp        # the progress bar
   render_png.cpp      # rendering straight into a PNG file, in bands
   renderer.cpp)       # the renderer: tiles, samples, shading, shadows, mirrors, glass
