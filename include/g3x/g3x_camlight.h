@@ -1,4 +1,4 @@
-/* g3x_camlight.h -- libg3x's camera and light (shared/LIBG3X.md §1.2, §1.3). */
+/* g3x_camlight.h -- libg3x's camera and light (docs/libg3x.md §1.2, §1.3). */
 #ifndef G3X_CAMLIGHT_H
 #define G3X_CAMLIGHT_H
 

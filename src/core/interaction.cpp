@@ -1,4 +1,4 @@
-// libg3x's conventions (shared/LIBG3X.md §3): orbit, zoom, pan, light moves.
+// libg3x's conventions (docs/libg3x.md §3): orbit, zoom, pan, light moves.
 
 #include "illum/interaction.h"
 

@@ -1,4 +1,4 @@
-// libg3x's snapshot files (shared/LIBG3X.md §3): `<name>-YYMMDD-HHMM.NN.<ext>`.
+// libg3x's snapshot files (docs/libg3x.md §3): `<name>-YYMMDD-HHMM.NN.<ext>`.
 
 #include "illum/io/snapshot.h"
 

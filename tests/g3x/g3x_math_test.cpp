@@ -1,4 +1,4 @@
-// The libg3x compatibility layer's maths (LIBG3X.md §1.5, §1.6): g3x_types.h macros, points and
+// The libg3x compatibility layer's maths (libg3x.md §1.5, §1.6): g3x_types.h macros, points and
 // vectors, homogeneous matrices (column-major, as OpenGL), colours, HSV and colour maps.
 // Closed-form values; tolerances: 1e-12 for double maths, 1e-6 for float colours.
 

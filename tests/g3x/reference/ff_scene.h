@@ -1,7 +1,7 @@
 /* The scene of the freeglut cross-check (tests/cli/g3x_freeglut.sh), shared by a libg3x
    program (programs/ffscene.c, built on illum's libg3x.so) and by the reference
    (reference/freeglut_ref.c: real freeglut + libg3x's GL state written out by hand, from
-   shared/LIBG3X.md §1.4 and §2). Only OpenGL 1.x, GLUT shapes and g3x_Material, with
+   docs/libg3x.md §1.4 and §2). Only OpenGL 1.x, GLUT shapes and g3x_Material, with
    colours as literals, so that the reference needs no g3x header. */
 #define FF_W 480
 #define FF_H 360

@@ -4,7 +4,7 @@
    drawn with glBegin/glNormal/glVertex as the course's exercises draw it, non-uniform scaling
    (GL_NORMALIZE) and a blended, half-transparent GLUT sphere. The libg3x side is
    programs/ffscene2.c; the reference side computes the camera and the light with libg3x's
-   formulas itself (below), from shared/LIBG3X.md §1.2-1.3. */
+   formulas itself (below), from docs/libg3x.md §1.2-1.3. */
 #define FF_W 400
 #define FF_H 300
 #define FF_PI 3.14159265358979323846

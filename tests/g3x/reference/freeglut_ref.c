@@ -1,6 +1,6 @@
 /* The reference of the freeglut cross-check: what libg3x 6d shows for reference/ff_scene.h,
    rebuilt from its documented behaviour on the real freeglut (Debian's libglut), without
-   illum: libg3x's start-up GL state (shared/LIBG3X.md §2), its per-frame display
+   illum: libg3x's start-up GL state (docs/libg3x.md §2), its per-frame display
    (g3x_DrawDisplay, §1.1: clear, gluLookAt, lighting on, the light re-sent positional) and its
    g3x_Material mapping (§1.4). Needs an X display (freeglut). Writes the frame as a binary PPM
    (bottom row last) to argv[1] and exits. Build: cc freeglut_ref.c -lglut -lGLU -lGL -lm */
