@@ -2,7 +2,8 @@
 #   make demo   installs what is missing, builds, renders the shine figure
 #   make test   installs what is missing, builds, runs every test (ctest)
 # Other targets: build, deps, asan (AddressSanitizer + UBSan build of the tests), fuzz (the
-# libFuzzer harnesses, FUZZ_SECONDS each), bench, install (PREFIX=/usr/local), clean.
+# libFuzzer harnesses, FUZZ_SECONDS each), bench, install (PREFIX=/usr/local), format (every
+# C/C++ source through .clang-format; make test checks it), clean.
 
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
@@ -14,9 +15,9 @@ PACKAGES = cmake make g++ pkg-config python3 \
   libepoxy-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri \
   libglfw3-dev libimgui-dev \
   xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine \
-  libglut-dev imagemagick time
+  libglut-dev imagemagick time clang-format
 
-.PHONY: all deps build demo test asan bench install clean
+.PHONY: all deps build demo test asan bench install clean format
 
 all: build
 
@@ -61,6 +62,9 @@ PREFIX ?= /usr/local
 install: build
 	@cmake --install $(BUILD) --prefix $(PREFIX) >/dev/null
 	@echo "installed in $(PREFIX): bin/illum, lib/libg3x.so, include/g3x/, lib/pkgconfig/g3x.pc"
+
+format: deps
+	@bash tests/tools/check_format.sh . --fix
 
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz out
