@@ -1,6 +1,6 @@
 // The first lit picture: a red sphere of the course's model, seen and lit from (5,5,5).
 #include <illum/cpu/render.h>
-#include "illum/io/image_file.h"
+#include <illum/io/image_file.h>
 
 int main() {
   illum::Scene scene;  // default camera and light at (5,5,5), course model

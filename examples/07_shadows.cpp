@@ -2,7 +2,7 @@
 // light cannot see keeps only its ambient term for that light.
 #include <illum/primitives.h>
 #include <illum/cpu/render.h>
-#include "illum/io/image_file.h"
+#include <illum/io/image_file.h>
 
 int main() {
   illum::Scene scene;

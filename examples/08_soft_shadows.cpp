@@ -2,7 +2,7 @@
 // the penumbra is the part of the ground that sees only some of the light.
 #include <illum/primitives.h>
 #include <illum/cpu/render.h>
-#include "illum/io/image_file.h"
+#include <illum/io/image_file.h>
 
 int main() {
   illum::Scene scene;

@@ -2,7 +2,7 @@
 // mirror ball (kr = 0.8) between two coloured spheres on a slightly reflective ground.
 #include <illum/primitives.h>
 #include <illum/cpu/render.h>
-#include "illum/io/image_file.h"
+#include <illum/io/image_file.h>
 
 int main() {
   illum::Scene scene;

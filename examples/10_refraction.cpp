@@ -3,7 +3,7 @@
 // glass ball in front of a checker of coloured spheres: the view through it is inverted.
 #include <illum/primitives.h>
 #include <illum/cpu/render.h>
-#include "illum/io/image_file.h"
+#include <illum/io/image_file.h>
 
 int main() {
   illum::Scene scene;

@@ -3,7 +3,7 @@
 #include <illum/primitives.h>
 #include <illum/cpu/render.h>
 #include <illum/transform.h>
-#include "illum/io/image_file.h"
+#include <illum/io/image_file.h>
 
 int main() {
   illum::Scene scene;

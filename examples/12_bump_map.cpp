@@ -2,7 +2,7 @@
 // so the surface looks rough while the geometry stays a smooth sphere (see its silhouette).
 // Left: procedural waves; right: the brick height map.
 #include <illum/cpu/render.h>
-#include "illum/io/image_file.h"
+#include <illum/io/image_file.h>
 
 int main() {
   illum::Scene scene;
