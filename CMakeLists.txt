@@ -35,7 +35,7 @@ option(ILLUM_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(ILLUM_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(ILLUM_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 set(ILLUM_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH
-    "Where the figures' labels find DejaVuSans.ttf (the ILLUM_FONT environment variable overrides it)")
+    "Where the figures' labels find DejaVuSans.ttf")
 
 if(ILLUM_WITH_EMBREE AND NOT ILLUM_WITH_IO)
   message(FATAL_ERROR "ILLUM_WITH_EMBREE needs ILLUM_WITH_IO")
@@ -63,7 +63,18 @@ function(illum_program target)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
-find_package(glm REQUIRED)
+if(EMSCRIPTEN)
+  # WebAssembly (the portable core only): Debian's GLM headers live in /usr/include, which must
+  # not be on emscripten's include path (the host's C library headers would win there), so the
+  # core sees an include folder holding only a link to GLM.
+  set(ILLUM_GLM_DIR "/usr/include/glm" CACHE PATH "GLM's headers, for WebAssembly builds")
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/glm-include)
+  file(CREATE_LINK ${ILLUM_GLM_DIR} ${PROJECT_BINARY_DIR}/glm-include/glm SYMBOLIC)
+  add_library(glm::glm INTERFACE IMPORTED)
+  target_include_directories(glm::glm INTERFACE ${PROJECT_BINARY_DIR}/glm-include)
+else()
+  find_package(glm REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 if(ILLUM_WITH_TBB OR ILLUM_WITH_EMBREE OR ILLUM_WITH_GL)
   find_package(TBB REQUIRED)

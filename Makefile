@@ -15,7 +15,7 @@ PACKAGES = cmake make g++ pkg-config python3 \
   libepoxy-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri \
   libglfw3-dev libimgui-dev \
   xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine \
-  libglut-dev imagemagick time clang-format
+  libglut-dev imagemagick time clang-format emscripten nodejs
 
 .PHONY: all deps build demo test asan bench install clean format
 

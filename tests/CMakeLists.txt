@@ -11,7 +11,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(illum_tests
-  core/camera_test.cpp core/image_test.cpp core/interaction_test.cpp core/json_value_test.cpp
+  core/camera_test.cpp core/decimal_test.cpp core/image_test.cpp core/interaction_test.cpp core/json_value_test.cpp
   core/numeric_range_test.cpp core/picker_test.cpp core/scene_file_test.cpp core/shading_test.cpp
   io/mesh_file_test.cpp io/output_file_test.cpp io/texture_read_test.cpp
   cpu/figures_test.cpp cpu/overlay_clip_test.cpp cpu/picker_parity_test.cpp cpu/raytrace_test.cpp
@@ -91,6 +91,11 @@ add_test(NAME portable.core_builds_alone
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/portable/build_core_alone.sh
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-tmp/portable)
 set_tests_properties(portable.core_builds_alone PROPERTIES TIMEOUT 900)
+# The same project compiled to WebAssembly with emscripten, run under node (skipped without).
+add_test(NAME portable.core_builds_for_wasm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/portable/build_core_wasm.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-tmp/portable-wasm)
+set_tests_properties(portable.core_builds_for_wasm PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 
 # Fuzzing: the regression replays of tests/fuzz/regressions/ (one ctest per harness) and, with
 # -DILLUM_FUZZ=ON (`make fuzz`), the libFuzzer harnesses. See tests/fuzz/README.md.

@@ -3,6 +3,7 @@
 # illum::parallelFor.
 add_library(illum_core STATIC
   camera.cpp          # the camera: spherical position, fovy, pixel rays
+  decimal.cpp         # the shortest decimal of a number, for messages
   image.cpp           # float and 8-bit images, clamping and rounding
   interaction.cpp     # libg3x's mouse conventions: orbit, zoom, pan, light moves
   intersect.cpp       # exact ray/sphere and ray/triangle intersections
@@ -24,6 +25,12 @@ target_include_directories(illum_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(illum_core PUBLIC glm::glm)
+target_compile_features(illum_core PUBLIC cxx_std_17)
+if(EMSCRIPTEN)
+  # Errors are exceptions (InputError with its location): emscripten ignores them by default.
+  target_compile_options(illum_core PUBLIC -fexceptions)
+  target_link_options(illum_core PUBLIC -fexceptions)
+endif()
 if(ILLUM_WITH_TBB)
   target_link_libraries(illum_core PRIVATE TBB::tbb)
   target_compile_definitions(illum_core PRIVATE ILLUM_WITH_TBB=1)

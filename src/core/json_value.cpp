@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <unordered_map>
 #include <utility>
 
@@ -524,7 +527,7 @@ class Parser {
     const char* first = s_.data() + start;
     const char* last = s_.data() + pos_;
     double value = 0.0;
-    const auto result = std::from_chars(first, last, value);
+    const auto result = toDouble(first, last, value);
     if (result.ec == std::errc::result_out_of_range) {
       // Either too large (an error: it would be infinite) or too small (it is zero).
       if (tooLarge(first, last, negativeExponent))
@@ -535,6 +538,24 @@ class Parser {
       fail(loc, "number " + std::string(first, last) + " is out of range");
     }
     return Value::makeNumber(value, loc);
+  }
+
+  // std::from_chars for a double where the standard library has it; libc++ before 17 (the
+  // emscripten of Debian 12) has none, and strtod reads the same literal there: the grammar is
+  // checked above, and a WebAssembly program runs in the "C" locale. Both round correctly and
+  // report ERANGE (out of range) for literals too large or too small for a normal double.
+  static std::from_chars_result toDouble(const char* first, const char* last, double& value) {
+#if defined(__cpp_lib_to_chars) && __cpp_lib_to_chars >= 201611L
+    return std::from_chars(first, last, value);
+#else
+    const std::string copy(first, last);
+    char* end = nullptr;
+    errno = 0;
+    value = std::strtod(copy.c_str(), &end);
+    std::from_chars_result r{first + (end - copy.c_str()), std::errc()};
+    if (errno == ERANGE) r.ec = std::errc::result_out_of_range;
+    return r;
+#endif
   }
 
   // For a literal that from_chars reports out of range: whether its magnitude is huge
