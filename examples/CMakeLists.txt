@@ -1,8 +1,11 @@
-# One program per feature; each writes its picture(s) into the working directory.
-file(GLOB ILLUM_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(src ${ILLUM_EXAMPLES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(example_${name} ${src})
+# One program per feature; each writes its picture(s) into the working directory
+# (examples/README.md lists them with their pictures).
+set(examples
+  00_first_picture 01_ambient 02_diffuse 03_specular 04_several_lights
+  05_per_vertex_vs_per_pixel 06_overlays 07_shadows 08_soft_shadows 09_reflection
+  10_refraction 11_texture 12_bump_map 13_normal_map)
+foreach(name ${examples})
+  add_executable(example_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
   target_link_libraries(example_${name} PRIVATE illum::cpu illum::gl illum::window)
   illum_defaults(example_${name})
   # Where the examples find their textures (scenes/textures/).
