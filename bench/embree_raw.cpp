@@ -3,7 +3,7 @@
 //
 //   embree_raw SCENE.json [--width W] [--height H] [--runs N] [--json]
 //
-// 1. Replays the ray tree of src/rt/renderer.cpp for one sample per pixel: a primary ray
+// 1. Replays the ray tree of src/cpu/renderer.cpp for one sample per pixel: a primary ray
 //    through each pixel centre (clipped to [near, far] along the view axis), at each hit one
 //    shadow ray per light (raytrace.shadows; `samples` rays for an area light), then, while
 //    depth < raytrace.depth, a mirror ray (kr > 0) and a refracted ray (kt > 0), with the
@@ -121,7 +121,7 @@ class TreeBuilder {
       const glm::vec3 toL = L.position - P;
       const float dist = glm::length(toL);
       if (dist <= 0.0f) continue;
-      // As illum does (src/rt/renderer.cpp): no shadow rays towards a light below the horizon.
+      // As illum does (src/cpu/renderer.cpp): no shadow rays towards a light below the horizon.
       if (glm::dot(N, toL) <= -L.radius) {
         out.shadowBelowHorizon += static_cast<std::size_t>(n);
         continue;

@@ -1,4 +1,4 @@
-// A render streamed into a PNG file, band by band (include/illum/render.h, renderPng).
+// A render streamed into a PNG file, band by band (include/illum/cpu/render.h, renderPng).
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-// Whether a mesh bounds a solid (include/illum/mesh_topology.h). The OpenGL renderer culls
+// Whether a mesh bounds a solid (src/gl/mesh_topology.h). The OpenGL renderer culls
 // back faces only for such meshes, and only while the camera is outside them: then a ray
 // from the eye enters the solid at its first hit, through a front face, so culling the back
 // faces cannot change a pixel.

@@ -1,4 +1,4 @@
-// The triangles that can give a pixel this frame (include/illum/screen_culling.h).
+// The triangles that can give a pixel this frame (src/gl/screen_culling.h).
 //
 // OpenGL produces a fragment for a pixel only where a triangle covers the pixel's centre
 // (OpenGL 4.5 core §14.6.1, single-sampled polygon rasterisation), after clipping to

@@ -1,4 +1,4 @@
-// Output files that appear complete or not at all (include/illum/output_file.h).
+// Output files that appear complete or not at all (include/illum/io/output_file.h).
 //
 // Linux: open(folder, O_TMPFILE) gives a file with no name; once every byte is written it is
 // linked to the target name (linkat through /proc/self/fd, or AT_EMPTY_PATH), directly when
