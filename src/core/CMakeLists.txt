@@ -16,7 +16,8 @@ add_library(illum_core STATIC
   picker.cpp          # which surface point a ray meets (the viewer's probe)
   primitives.cpp      # generated spheres, cubes, tori, planes...
   scene.cpp           # scenes: objects, lights, camera
-  scene_file.cpp      # the JSON scene format
+  scene_file.cpp      # the JSON scene format: the scene built from its keys
+  scene_values.cpp    # the scene format's typed values and illum's numeric range
   texture.cpp         # texture sampling
   transform.cpp)      # object transforms
 add_library(illum::core ALIAS illum_core)

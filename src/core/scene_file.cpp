@@ -6,10 +6,7 @@
 #include "illum/scene_file.h"
 
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -21,6 +18,7 @@
 #include <vector>
 
 #include "core/json_value.h"
+#include "core/scene_values.h"
 #include "illum/error.h"
 #include "illum/primitives.h"
 #include "illum/texture.h"
@@ -29,6 +27,7 @@
 namespace illum {
 namespace {
 
+using namespace detail;
 using json::Location;
 using json::Member;
 using json::Value;
@@ -39,57 +38,20 @@ constexpr float kPi = 3.14159265358979323846f;
 constexpr int kMaxRoundResolution = 4096;
 constexpr int kMaxGridResolution = 1024;
 constexpr int kMaxDepth = 1000;     // raytrace.depth
-// illum's numeric range (docs/scene-format.md, "Numbers"): every point of the scene in world
-// space within ±kMaxCoordinate, every length within [kMinLength, kMaxLength]. The renderers
-// compute in single precision (as OpenGL does) and Embree needs bounded, finite rays; inside
-// this range every picture is computed without overflow, underflow or lost precision.
-constexpr double kMaxCoordinate = 1e6;
-constexpr double kMinLength = 1e-6, kMaxLength = 1e6;
-constexpr double kMaxLightValue = 1e6;    // light and ambient colour channels
-constexpr double kMaxFar = 1e30;           // camera "far" (2·far·near stays finite in float)
-constexpr double kMinFovy = 1e-3, kMaxFovy = 179.0;  // degrees; tan(fovy/2) stays finite and positive
-constexpr double kMinIor = 1e-2, kMaxIor = 1e2;
 // Triangles of a whole scene (about 150 bytes each once rendered: 3 GB at the limit).
 constexpr std::size_t kMaxSceneTriangles = 20000000;
 constexpr int kMaxSamples = 65536;  // raytrace.samples
-
-// Shortest decimal form of a number, for messages ("1.5", "-2", "1e+300").
-std::string num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string quoted(const std::string& s) { return json::quote(s); }
-
-// A computed value for a message, to 6 significant digits ("1e-08", "1.00001e+06").
-std::string approx(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-// Limits checked against values that went through float: a float rounding of the limit passes.
-constexpr double kSlack = 1e-6;
-
-std::string joinNames(const std::vector<const char*>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i) out += ", ";
-    out += names[i];
-  }
-  return out;
-}
 
 const std::vector<const char*> kShapes = {"sphere", "cube",  "cylinder", "cone",
                                           "torus",  "plane", "mesh"};
 const std::vector<const char*> kModels = {"course", "opengl", "phong", "blinn-phong"};
 
-// Reads one parsed document into a Scene; `name` prefixes every message.
-class SceneReader {
+// Reads one parsed document into a Scene; `name` prefixes every message. The typed values
+// (numbers, vectors, ranges) come from SceneValues (scene_values.h).
+class SceneReader : private SceneValues {
  public:
   SceneReader(std::string name, std::string baseDir, const SceneAssets& assets)
-      : name_(std::move(name)), baseDir_(std::move(baseDir)), assets_(assets) {}
+      : SceneValues(std::move(name)), baseDir_(std::move(baseDir)), assets_(assets) {}
 
   Scene read(const Value& root) {
     expectObject(root, "scene");
@@ -120,139 +82,10 @@ class SceneReader {
   }
 
  private:
-  std::string name_;
   std::string baseDir_;
   const SceneAssets& assets_;
   mutable std::vector<std::string> files_;  ///< textures and meshes read
   mutable std::size_t triangles_ = 0;       ///< of the objects read so far
-
-  [[noreturn]] void fail(Location loc, const std::string& message) const {
-    throw InputError(json::formatLocation(name_, loc) + ": " + message);
-  }
-
-  [[noreturn]] void wrongType(const Value& v, const std::string& field,
-                              const std::string& expected) const {
-    fail(v.location(),
-         quoted(field) + " must be " + expected + ", got " + json::typeName(v.type()));
-  }
-
-  // Rejects keys not in `allowed` ("comment" is accepted everywhere, as a string).
-  void checkKeys(const Value& obj, std::vector<const char*> allowed,
-                 const std::string& what) const {
-    for (const Member& m : obj.members()) {
-      bool known = m.key == "comment";
-      for (const char* a : allowed) known = known || m.key == a;
-      if (!known)
-        fail(m.keyLocation, "unknown key " + quoted(m.key) + " in " + what +
-                                "; expected one of: " + joinNames(allowed));
-      if (m.key == "comment") string(m.value, "comment");
-    }
-  }
-
-  const Value& expectObject(const Value& v, const std::string& field) const {
-    if (!v.isObject()) wrongType(v, field, "an object");
-    return v;
-  }
-
-  const Value& expectArray(const Value& v, const std::string& field) const {
-    if (!v.isArray()) wrongType(v, field, "an array");
-    return v;
-  }
-
-  const std::string& string(const Value& v, const std::string& field) const {
-    if (!v.isString()) wrongType(v, field, "a string");
-    return v.asString();
-  }
-
-  bool boolean(const Value& v, const std::string& field) const {
-    if (!v.isBool()) wrongType(v, field, "true or false");
-    return v.asBool();
-  }
-
-  // A number that fits a float.
-  float number(const Value& v, const std::string& field) const {
-    if (!v.isNumber()) wrongType(v, field, "a number");
-    const double d = v.asNumber();
-    if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<float>::max())
-      fail(v.location(),
-           quoted(field) + " must be a finite number (at most 3.4e38 in magnitude), got " + num(d));
-    return static_cast<float>(d);
-  }
-
-  // A number in [lo, hi] (checked before rounding to float); `why` names the rule if any.
-  float numberIn(const Value& v, const std::string& field, double lo, double hi,
-                 const char* why = nullptr) const {
-    const float x = number(v, field);
-    const double d = v.asNumber();
-    if (!(d >= lo && d <= hi))
-      fail(v.location(), quoted(field) + " must be in [" + num(lo) + "," + num(hi) + "]" +
-                             (why ? std::string(" (") + why + ")" : std::string()) + ", got " +
-                             num(d));
-    return x;
-  }
-
-  int integer(const Value& v, const std::string& field, int lo, int hi) const {
-    if (!v.isNumber()) wrongType(v, field, "an integer");
-    const double d = v.asNumber();
-    if (std::floor(d) != d)
-      fail(v.location(), quoted(field) + " must be an integer, got " + num(d));
-    if (d < lo || d > hi)
-      fail(v.location(), quoted(field) + " must be in [" + std::to_string(lo) + "," +
-                             std::to_string(hi) + "], got " + num(d));
-    return static_cast<int>(d);
-  }
-
-  // An array of n numbers.
-  std::vector<float> numbers(const Value& v, const std::string& field, std::size_t n) const {
-    const std::string expected = "an array of " + std::to_string(n) + " numbers";
-    if (!v.isArray()) wrongType(v, field, expected);
-    if (v.items().size() != n)
-      fail(v.location(), quoted(field) + " must be " + expected + ", got an array of " +
-                             std::to_string(v.items().size()));
-    std::vector<float> out;
-    for (std::size_t i = 0; i < n; ++i)
-      out.push_back(number(v.items()[i], field + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-
-  glm::vec3 vec3(const Value& v, const std::string& field) const {
-    const std::vector<float> a = numbers(v, field, 3);
-    return glm::vec3(a[0], a[1], a[2]);
-  }
-
-  glm::vec3 nonZeroVec3(const Value& v, const std::string& field) const {
-    const glm::vec3 a = vec3(v, field);
-    if (a == glm::vec3(0.0f)) fail(v.location(), quoted(field) + " must not be the zero vector");
-    return a;
-  }
-
-  // Three numbers, each in [lo, hi] (numberIn, located at the offending one).
-  glm::vec3 vec3In(const Value& v, const std::string& field, double lo, double hi,
-                   const char* why = nullptr) const {
-    vec3(v, field);  // shape and type
-    glm::vec3 c;
-    for (int i = 0; i < 3; ++i)
-      c[i] = numberIn(v.items()[i], field + "[" + std::to_string(i) + "]", lo, hi, why);
-    return c;
-  }
-
-  // An RGB colour with channels in [0,1].
-  glm::vec3 color(const Value& v, const std::string& field) const { return vec3In(v, field, 0.0, 1.0); }
-
-  // A point of the scene: each coordinate within ±kMaxCoordinate.
-  glm::vec3 point(const Value& v, const std::string& field) const {
-    return vec3In(v, field, -kMaxCoordinate, kMaxCoordinate, "illum's range of coordinates");
-  }
-
-  // A length (a radius, a size): within [kMinLength, kMaxLength].
-  float length(const Value& v, const std::string& field) const {
-    return numberIn(v, field, kMinLength, kMaxLength, "illum's range of lengths");
-  }
-
-  // A light colour: channels in [0, kMaxLightValue].
-  glm::vec3 lightColor(const Value& v, const std::string& field) const {
-    return vec3In(v, field, 0.0, kMaxLightValue, "illum's range of light values");
-  }
 
   // --- camera ----------------------------------------------------------------------------
 
