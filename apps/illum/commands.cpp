@@ -12,6 +12,7 @@
 #include "illum/error.h"
 #include "illum/cpu/figures.h"
 #include "illum/gl/context.h"
+#include "illum/gl/headless.h"
 #include "illum/gl/renderer.h"
 #include "illum/image.h"
 #include "illum/io/output_file.h"
@@ -108,16 +109,13 @@ int guarded(F&& f) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "illum: %s\n", e.what());
     return 2;
-  } catch (const gl::GlError& e) {
-    std::fprintf(stderr, "illum: %s\n", e.what());
-    return 1;
-  } catch (const InputError& e) {
+  } catch (const Error& e) {  // bad input, no OpenGL, a back end's failure (illum/error.h)
     std::fprintf(stderr, "illum: %s\n", e.what());
     return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "illum: out of memory\n");
     return 1;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // not illum's own: a bug (README, "Exit codes")
     std::fprintf(stderr, "illum: internal error: %s\n", e.what());
     return 3;
   }
@@ -147,7 +145,7 @@ int render(const std::string& scenePath, const ImageArgs& args) {
     const Scene scene = load(scenePath, args);
     if (gl && !args.quiet)
       for (const std::string& note : gl::glOmissions(scene)) std::fprintf(stderr, "illum: note: %s\n", note.c_str());
-    if (gl) save(gl::renderGl(scene, o, shading), args);
+    if (gl) save(gl::renderGl(scene, o, shading), args);  // one picture: a context for it
     else renderStreaming(scene, o, args);
   });
 }

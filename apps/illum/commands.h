@@ -1,6 +1,7 @@
 #pragma once
-// The subcommands of `illum`; each returns the process exit code
-// (0 success, 1 bad input, 2 bad usage, 130 interrupted).
+// The subcommands of `illum`; each returns the process exit code (README.md, "Exit codes"):
+// 0 success, 1 bad input or a failure of the system (any illum::Error, out of memory), 2 bad
+// usage, 3 internal error (an exception that is not an illum::Error: a bug), 130 interrupted.
 
 #include <optional>
 #include <string>

@@ -64,8 +64,9 @@ void addImageOptions(CLI::App* cmd, illum::app::ImageArgs& a, bool withModel, in
 
 int main(int argc, char** argv) {
   CLI::App app{"illum: the classic illumination models (ambient, diffuse, specular) rendered "
-               "exactly as the course defines them.\nExit codes: 0 success, 1 bad input, "
-               "2 bad usage, 130 interrupted."};
+               "exactly as the course defines them.\nExit codes: 0 success, 1 bad input or a "
+               "failure of the system (no OpenGL, out of memory, a file that cannot be written), "
+               "2 bad usage, 3 internal error (a bug in illum), 130 interrupted."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "illum 0.1.0");
 

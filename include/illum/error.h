@@ -1,23 +1,38 @@
 #pragma once
-// Errors in illum: the library never exits. Bad user input (scene files, mesh files,
-// option values) is reported as InputError with a one-line message that names where the
-// problem is (file:line:column or the field) and what was expected.
+// Errors in illum: the library never exits and never aborts on what a user can give it. Every
+// error it throws is an illum::Error with a one-line what(); programmer errors (misuse of the
+// API) are asserts. Bad user input (scene files, mesh files, option values) is an InputError
+// whose message names where the problem is (file:line:column or the field) and what was
+// expected.
 
 #include <stdexcept>
 #include <string>
 
 namespace illum {
 
-/// Bad user input; what() is one line, e.g. `scene.json:12:5: "shine" must be in [0,1], got 1.5`.
-class InputError : public std::runtime_error {
+/// The base of every error illum throws; what() is one line.
+class Error : public std::runtime_error {
  public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
-/// Rendering was interrupted on request (e.g. Ctrl-C); no output should be written.
-class Interrupted : public std::runtime_error {
+/// Bad user input; what() is one line, e.g. `scene.json:12:5: "shine" must be in [0,1], got 1.5`.
+class InputError : public Error {
  public:
-  Interrupted() : std::runtime_error("interrupted") {}
+  explicit InputError(const std::string& message) : Error(message) {}
+};
+
+/// Rendering was interrupted on request (RenderOptions::cancelled); no output should be written.
+class Interrupted : public Error {
+ public:
+  Interrupted() : Error("interrupted") {}
+};
+
+/// A library a renderer stands on failed, not because of the input: Embree (no device, a
+/// failed build), zlib; what() says which and why.
+class BackendError : public Error {
+ public:
+  explicit BackendError(const std::string& message) : Error(message) {}
 };
 
 }  // namespace illum

@@ -8,6 +8,7 @@ add_library(illum_core STATIC
   interaction.cpp     # libg3x's mouse conventions: orbit, zoom, pan, light moves
   intersect.cpp       # exact ray/sphere and ray/triangle intersections
   json_value.cpp      # a JSON reader that keeps line:column for every value
+  log.cpp             # the library's messages, handed to the application's handler
   material.cpp        # materials and their OpenGL mapping
   mesh.cpp            # triangle meshes
   model.cpp           # the four illumination models over a scene's lights

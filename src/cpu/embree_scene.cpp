@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "illum/error.h"
+#include "illum/log.h"
 #include "illum/transform.h"
 
 #include <tbb/blocked_range.h>
@@ -21,7 +23,7 @@ namespace {
 void embreeError(void*, RTCError code, const char* str) {
   // Embree reports through this callback (C code: no exception may cross it); the error
   // is checked with rtcGetDeviceError after the build.
-  std::fprintf(stderr, "illum: embree error %d: %s\n", static_cast<int>(code), str ? str : "");
+  logMessage(LogLevel::Error, "embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : ""));
 }
 
 // Ray/unit-sphere intersection in object space, in double precision. Returns the nearest
@@ -109,7 +111,7 @@ void objectRay(const SphereGeom& s, RTCRayN* ray, unsigned N, unsigned k, glm::d
 
 EmbreeScene::EmbreeScene(const Scene& scene) {
   device_ = rtcNewDevice(nullptr);
-  if (!device_) throw std::runtime_error("cannot create the Embree device");
+  if (!device_) throw BackendError("cannot create the Embree device");
   rtcSetDeviceErrorFunction(device_, embreeError, nullptr);
   scene_ = rtcNewScene(device_);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_LOW);
@@ -176,7 +178,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
   }
   rtcCommitScene(scene_);
   if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
-    throw std::runtime_error("building the Embree scene failed (out of memory?)");
+    throw BackendError("building the Embree scene failed (out of memory?)");
 }
 
 EmbreeScene::~EmbreeScene() {

@@ -16,9 +16,14 @@ add_custom_command(
   COMMENT "Embedding the GLSL sources" VERBATIM)
 add_library(illum_gl STATIC
   context_egl.cpp     # headless OpenGL through EGL (surfaceless Mesa or a GPU)
-  frame_memory.cpp    # the allocator setting for big frames
+  frame_memory.cpp    # the allocator setting for big frames (the applications' choice)
+  framebuffer.cpp     # offscreen framebuffers, read back or copied into a window
+  framebuffer8.cpp    # the 8-bit drawing area of legacy (libg3x) drawing, 8-bit readback
+  gpu_mesh.cpp        # meshes in GPU buffers, drawn whole or CPU-culled range by range
+  headless.cpp        # HeadlessRenderer (a context and a renderer as one object), renderGl
   mesh_topology.cpp   # whether a mesh bounds a solid (exact back-face culling)
-  renderer.cpp        # the renderer: programs, meshes, framebuffers, renderGl
+  programs.cpp        # the lit programs of each model and their uniform locations
+  renderer.cpp        # the renderer: scenes, frames, draws, overlays
   screen_culling.cpp  # the CPU-side culling of meshes larger than the picture
   shader.cpp          # shader programs assembled around illumination.glsl
   ${embedded})

@@ -6,6 +6,8 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -14,13 +16,38 @@
 namespace illum::gl {
 namespace {
 
+// EGL initialises a display once per process (a second eglInitialize does nothing, and
+// eglTerminate ends every context on it): the contexts made on a display are counted, and
+// the display is terminated when the last one goes, so that several contexts may live at once.
+std::mutex gDisplaysMutex;
+std::map<EGLDisplay, int> gDisplayContexts;
+
+// Initialises d for one more context; false when EGL cannot.
+bool acquireDisplay(EGLDisplay d) {
+  std::lock_guard<std::mutex> lock(gDisplaysMutex);
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(d, &major, &minor)) return false;
+  ++gDisplayContexts[d];
+  return true;
+}
+
+// One context fewer on d (acquired): terminates it when none is left.
+void releaseDisplay(EGLDisplay d) {
+  std::lock_guard<std::mutex> lock(gDisplaysMutex);
+  const auto it = gDisplayContexts.find(d);
+  if (it != gDisplayContexts.end() && --it->second > 0) return;
+  if (it != gDisplayContexts.end()) gDisplayContexts.erase(it);
+  eglTerminate(d);
+}
+
 class EglContext : public Context {
  public:
+  // Takes over the display acquired for the context.
   EglContext(EGLDisplay d, EGLContext c, std::string kind) : display_(d), context_(c), kind_(kind) {}
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    releaseDisplay(display_);
     eglReleaseThread();  // frees this thread's EGL state (libglvnd keeps it otherwise)
   }
   void makeCurrent() override {
@@ -65,11 +92,10 @@ EGLContext makeContext(EGLDisplay d, Profile profile) {
 
 std::unique_ptr<Context> tryDisplay(EGLDisplay d, const std::string& kind, Profile profile) {
   if (d == EGL_NO_DISPLAY) return nullptr;
-  EGLint major = 0, minor = 0;
-  if (!eglInitialize(d, &major, &minor)) return nullptr;
+  if (!acquireDisplay(d)) return nullptr;
   EGLContext c = makeContext(d, profile);
   if (c == EGL_NO_CONTEXT) {
-    eglTerminate(d);
+    releaseDisplay(d);  // terminated unless another context uses it
     return nullptr;
   }
   return std::make_unique<EglContext>(d, c, kind);

@@ -1,28 +1,30 @@
 // The OpenGL renderer: meshes with per-pixel or per-vertex shading, exact spheres as
 // ray-cast impostors, unlit overlays. Everything is uploaded once by setScene; a frame
 // only sets uniforms and draws (on a software rasteriser it also sends, for each large mesh,
-// the indices of the triangles that can give a pixel: screen_culling.h).
+// the indices of the triangles that can give a pixel: screen_culling.h). The programs are in
+// programs.cpp, the meshes' buffers in gpu_mesh.cpp, framebuffers in framebuffer.cpp and
+// headless rendering in headless.cpp.
 
 #include "illum/gl/renderer.h"
 
 #include <epoxy/gl.h>
-#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include "gl/embedded_glsl.h"
+#include "gl/gpu_mesh.h"
+#include "gl/programs.h"
+#include "gl/screen_culling.h"
 #include "illum/error.h"
-#include "illum/gl/context.h"
-#include "gl/mesh_topology.h"
+#include "illum/gl/shader.h"
 #include "illum/overlay.h"
 #include "illum/primitives.h"
-#include "gl/screen_culling.h"
 #include "illum/transform.h"
-#include "gl/embedded_glsl.h"
-#include "illum/gl/shader.h"
 
 namespace illum::gl {
 
@@ -34,173 +36,8 @@ Shading parseShading(const std::string& name) {
 
 namespace {
 
-constexpr int kMaxLights = 16;  // ILLUM_MAX_LIGHTS in lighting.glsl
+constexpr int kMaxLights = glsl::ILLUM_MAX_LIGHTS;  // the shaders' light arrays (illumination.glsl)
 constexpr std::size_t kCpuCullMinTriangles = 20000;  // CpuCulling::Auto's threshold
-constexpr std::size_t kCullRange = 65536;            // triangles culled, then drawn, at a time
-
-// Uniform locations of a lit program, looked up once.
-struct LitProgram {
-  GLuint id = 0;
-  bool sphere = false;  // the impostor program (culls front faces)
-  GLint clipFromWorld, worldFromObject, normalFromObject, objectFromWorld, forward,
-      nearPlane, farPlane;
-  GLint eye, model, components, sceneAmbient, infiniteViewer, numLights, lightPos, lightAmbient,
-      lightDiffuse, lightSpecular, color, ambi, diff, spec, shine;
-
-  void locate() {
-    auto u = [this](const char* n) { return glGetUniformLocation(id, n); };
-    clipFromWorld = u("uClipFromWorld");
-    worldFromObject = u("uWorldFromObject");
-    normalFromObject = u("uNormalFromObject");
-    objectFromWorld = u("uObjectFromWorld");
-    forward = u("uForward");
-    nearPlane = u("uNear");
-    farPlane = u("uFar");
-    eye = u("uEye");
-    model = u("uModel");
-    components = u("uComponents");
-    sceneAmbient = u("uSceneAmbient");
-    infiniteViewer = u("uInfiniteViewer");
-    numLights = u("uNumLights");
-    lightPos = u("uLightPos");
-    lightAmbient = u("uLightAmbient");
-    lightDiffuse = u("uLightDiffuse");
-    lightSpecular = u("uLightSpecular");
-    color = u("uColor");
-    ambi = u("uAmbi");
-    diff = u("uDiff");
-    spec = u("uSpec");
-    shine = u("uShine");
-  }
-};
-
-// One indexed triangle mesh in GPU buffers: interleaved position + normal.
-struct GpuMesh {
-  GLuint vao = 0, vbo = 0, ibo = 0;
-  GLsizei indexCount = 0;
-  bool solid = false;     // boundsSolid: back faces may be culled from outside
-  glm::vec3 lo{0.0f}, hi{0.0f};  // object-space bounding box
-  // CPU culling (screen_culling.h): the geometry on the CPU, and a second index buffer and
-  // vertex array for the triangles kept, both made at the first culled draw and reused.
-  std::vector<glm::vec3> positions;
-  std::vector<glm::uvec3> triangles;
-  std::vector<glm::uvec3> kept;        // range r's triangles kept from kept[r·kCullRange]
-  std::vector<std::size_t> rangeKept;  // how many each range kept
-  std::vector<std::size_t> rangeVertices;  // 1 + the largest vertex index of ranges 0..r
-  ScreenCullScratch scratch;
-  GLuint keptVao = 0, keptIbo = 0;
-
-  void upload(const Mesh& m, bool findSolid) {
-    solid = findSolid && boundsSolid(m);
-    m.bounds(lo, hi);
-    Mesh copy;
-    const Mesh* src = &m;
-    if (m.normals.size() != m.positions.size()) {
-      copy = m;
-      copy.computeNormalsIfMissing();
-      src = &copy;
-    }
-    std::vector<float> data;
-    data.reserve(src->positions.size() * 6);
-    for (std::size_t i = 0; i < src->positions.size(); ++i) {
-      const glm::vec3 p = src->positions[i], n = src->normals[i];
-      data.insert(data.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
-    }
-    glGenVertexArrays(1, &vao);
-    glGenBuffers(1, &vbo);
-    glGenBuffers(1, &ibo);
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
-                 GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(src->triangles.size() * sizeof(glm::uvec3)),
-                 src->triangles.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
-    glBindVertexArray(0);
-    indexCount = static_cast<GLsizei>(src->triangles.size() * 3);
-    positions = src->positions;
-    triangles = src->triangles;
-  }
-  void release() {
-    if (vao) glDeleteVertexArrays(1, &vao);
-    if (vbo) glDeleteBuffers(1, &vbo);
-    if (ibo) glDeleteBuffers(1, &ibo);
-    if (keptVao) glDeleteVertexArrays(1, &keptVao);
-    if (keptIbo) glDeleteBuffers(1, &keptIbo);
-    vao = vbo = ibo = keptVao = keptIbo = 0;
-    solid = false;
-    positions = {};
-    triangles = {};
-    kept = {};
-    rangeKept = {};
-    rangeVertices = {};
-    scratch = {};
-  }
-  // Draws the triangles that can give a pixel under `o` (culled on the CPU); returns how
-  // many were handed to GL. The triangles go range by range: while GL (a software
-  // rasteriser's geometry stage, on this thread) draws one range, a TBB task culls the next.
-  std::size_t drawKept(const ScreenCullOptions& o) {
-    if (keptVao == 0) {  // first culled draw: the second index buffer, full size, once
-      kept.resize(triangles.size());
-      rangeKept.resize((triangles.size() + kCullRange - 1) / kCullRange);
-      rangeVertices.assign(rangeKept.size(), 0);
-      for (std::size_t t = 0; t < triangles.size(); ++t) {
-        const glm::uvec3 v = triangles[t];
-        std::size_t& top = rangeVertices[t / kCullRange];
-        top = std::max<std::size_t>(top, std::max(v.x, std::max(v.y, v.z)) + std::size_t{1});
-      }
-      for (std::size_t r = 1; r < rangeVertices.size(); ++r)
-        rangeVertices[r] = std::max(rangeVertices[r], rangeVertices[r - 1]);
-      glGenVertexArrays(1, &keptVao);
-      glGenBuffers(1, &keptIbo);
-      glBindVertexArray(keptVao);
-      glBindBuffer(GL_ARRAY_BUFFER, vbo);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, keptIbo);
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(kept.size() * sizeof(glm::uvec3)),
-                   nullptr, GL_STREAM_DRAW);
-      glEnableVertexAttribArray(0);
-      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-      glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                            reinterpret_cast<const void*>(3 * sizeof(float)));
-    }
-    // Range r needs the vertices below rangeVertices[r] (the largest index of ranges 0..r):
-    // each task classifies those the ranges before did not, then culls its triangles. Where a
-    // mesh's indices jump about, the first range classifies nearly all of them.
-    const auto cull = [this, &o](std::size_t r) {
-      classifyVertices(positions, o, scratch, r ? rangeVertices[r - 1] : 0, rangeVertices[r]);
-      rangeKept[r] = keepTriangles(triangles, r * kCullRange, (r + 1) * kCullRange, o, scratch,
-                                   kept.data() + r * kCullRange);
-    };
-    glBindVertexArray(keptVao);
-    tbb::task_group next;
-    cull(0);
-    std::size_t total = 0;
-    for (std::size_t r = 0; r < rangeKept.size(); ++r) {
-      if (r + 1 < rangeKept.size()) next.run([&cull, r] { cull(r + 1); });
-      if (const std::size_t n = rangeKept[r]) {
-        const auto bytes = static_cast<GLintptr>(total * sizeof(glm::uvec3));
-        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, bytes, static_cast<GLsizeiptr>(n * sizeof(glm::uvec3)),
-                        kept.data() + r * kCullRange);
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(n * 3), GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(bytes));
-        total += n;
-      }
-      next.wait();
-    }
-    return total;
-  }
-  void draw() const {
-    glBindVertexArray(vao);
-    glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
-  }
-};
 
 }  // namespace
 
@@ -221,20 +58,13 @@ Mesh sphereProxy() {
 }
 
 struct Renderer::Impl {
-  // Meshes per pixel and per vertex are two programs (ILLUM_PER_VERTEX), not one with a
-  // uniform branch, and each model has its own three programs (ILLUM_FIXED_MODEL, built the
-  // first time the model is drawn): on a software rasteriser the branches not taken still
-  // cost time (a fifth of the shine figure's frame for the model's).
-  struct ModelPrograms {
-    LitProgram meshPixel, meshVertex, sphere;
-  };
-  std::array<ModelPrograms, 4> programs{};  // by Model
+  std::array<ModelPrograms, 4> programs{};  // by Model, each built the first time it is drawn (programs.h)
   Model model = Model::Course;              // of the frame being drawn
   bool findSolids = true;
   // The frame model's programs, built if needed.
   ModelPrograms& current() {
     ModelPrograms& m = programs[static_cast<std::size_t>(model)];
-    if (m.meshPixel.id == 0) build(m, model);
+    if (m.meshPixel.id == 0) buildModelPrograms(m, model);
     return m;
   }
   // The mesh program of the current shading mode.
@@ -243,21 +73,6 @@ struct Renderer::Impl {
     return options.shading == Shading::PerVertex ? m.meshVertex : m.meshPixel;
   }
 
-  static void build(ModelPrograms& m, Model model) {
-    const std::string fixed = "#define ILLUM_FIXED_MODEL " + std::to_string(static_cast<int>(model)) + "\n";
-    const std::string perVertex = fixed + "#define ILLUM_PER_VERTEX 1\n";
-    const std::string name = std::string(" (") + modelName(model) + ")";
-    m.meshPixel.id = buildProgram("mesh" + name, assembleStage(embedded::mesh_vert, true, fixed.c_str()),
-                                  assembleStage(embedded::mesh_frag, true, fixed.c_str()));
-    m.meshPixel.locate();
-    m.meshVertex.id = buildProgram("mesh per vertex" + name, assembleStage(embedded::mesh_vert, true, perVertex.c_str()),
-                                   assembleStage(embedded::mesh_frag, true, perVertex.c_str()));
-    m.meshVertex.locate();
-    m.sphere.id = buildProgram("sphere" + name, assembleStage(embedded::sphere_vert, true, fixed.c_str()),
-                               assembleStage(embedded::sphere_frag, true, fixed.c_str()));
-    m.sphere.locate();
-    m.sphere.sphere = true;
-  }
   GLuint overlayProgram = 0;
   GLint overlayClip = -1, overlayPointSize = -1;
   GpuMesh proxy;         // impostor proxy of exact spheres (sphereProxy)
@@ -437,9 +252,7 @@ Renderer::~Renderer() {
   r.gouraudSphere.release();
   glDeleteBuffers(1, &r.overlayVbo);
   glDeleteVertexArrays(1, &r.overlayVao);
-  for (const Impl::ModelPrograms& m : r.programs)
-    for (GLuint id : {m.meshPixel.id, m.meshVertex.id, m.sphere.id})
-      if (id) glDeleteProgram(id);
+  for (const ModelPrograms& m : r.programs) releaseModelPrograms(m);
   glDeleteProgram(r.overlayProgram);
 }
 
@@ -500,7 +313,7 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   glDisable(GL_BLEND);
   glPolygonMode(GL_FRONT_AND_BACK, o.wireframe ? GL_LINE : GL_FILL);
   r.model = o.model.value_or(frame.model);
-  Impl::ModelPrograms& progs = r.current();
+  ModelPrograms& progs = r.current();
   r.setFrameUniforms(progs.sphere, frame, o, r.clipFromWorld);
   r.setFrameUniforms(progs.meshVertex, frame, o, r.clipFromWorld);
   r.setFrameUniforms(progs.meshPixel, frame, o, r.clipFromWorld);  // leaves it bound
@@ -563,11 +376,11 @@ void Renderer::endFrame() {
 
 void Renderer::draw(const Scene& scene, const DrawOptions& o) {
   Impl& r = *impl_;
-  if (r.sceneMeshes.size() != scene.objects.size())
-    throw std::logic_error("Renderer::draw: call setScene after changing the scene's objects");
+  assert(r.sceneMeshes.size() == scene.objects.size() &&
+         "Renderer::draw: call setScene after changing the scene's objects");
   beginFrame(scene, o);
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    if (scene.objects[i].kind == Object::Kind::Mesh)
+    if (scene.objects[i].kind == Object::Kind::Mesh && i < r.sceneMeshes.size())
       drawMesh(r.sceneMeshes[i], scene.objects[i].material, scene.objects[i].worldFromObject);
   for (const Object& obj : scene.objects)
     if (obj.kind == Object::Kind::Sphere) drawSphere(obj.material, obj.worldFromObject);
@@ -606,52 +419,6 @@ void Renderer::drawOverlay(const Scene& scene, const Overlay& ov, const DrawOpti
   glBindVertexArray(0);
 }
 
-Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height) {
-  glGenFramebuffers(1, &fbo_);
-  glGenRenderbuffers(1, &color_);
-  glGenRenderbuffers(1, &depth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, color_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw GlError("cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
-                  " offscreen framebuffer");
-}
-
-Framebuffer::~Framebuffer() {
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &fbo_);
-  glDeleteRenderbuffers(1, &color_);
-  glDeleteRenderbuffers(1, &depth_);
-}
-
-void Framebuffer::bind() { glBindFramebuffer(GL_FRAMEBUFFER, fbo_); }
-
-Image Framebuffer::read() const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  std::vector<float> rgba(static_cast<std::size_t>(width_) * height_ * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
-  Image img(width_, height_);
-  for (int y = 0; y < height_; ++y)  // OpenGL's row 0 is the bottom
-    for (int x = 0; x < width_; ++x) {
-      const float* p = &rgba[(static_cast<std::size_t>(height_ - 1 - y) * width_ + x) * 4];
-      img.at(x, y) = glm::vec3(p[0], p[1], p[2]);
-    }
-  return img;
-}
-
-void Framebuffer::blitToWindow(int x, int y) const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
 std::vector<std::string> glOmissions(const Scene& scene) {
   bool traced = scene.raytrace.shadows, detailed = false;
   for (const Object& obj : scene.objects) {
@@ -662,34 +429,6 @@ std::vector<std::string> glOmissions(const Scene& scene) {
   if (traced) notes.push_back("the OpenGL renderer draws the local model only; shadows, mirrors and refraction need the CPU renderer");
   if (detailed) notes.push_back("the OpenGL renderer draws the materials' plain colours; textures, bump and normal maps need the CPU renderer");
   return notes;
-}
-
-Image renderGl(const Scene& scene, const RenderOptions& options, Shading shading) {
-  if (options.width <= 0 || options.height <= 0)
-    throw InputError("image size must be positive, got " + std::to_string(options.width) + "x" +
-                     std::to_string(options.height));
-  static std::unique_ptr<Context> context;
-  static std::unique_ptr<Renderer> renderer;
-  if (!context) context = createHeadlessContext();
-  context->makeCurrent();
-  if (!renderer) renderer = std::make_unique<Renderer>(false);  // one frame: no culling analysis
-  GLint maxSize = 0;
-  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-  if (options.width > maxSize || options.height > maxSize)
-    throw InputError("the OpenGL renderer draws at most " + std::to_string(maxSize) + " pixels a side");
-  renderer->setScene(scene);
-  Framebuffer fb(options.width, options.height);
-  fb.bind();
-  DrawOptions d;
-  d.width = options.width;
-  d.height = options.height;
-  d.model = options.model;
-  d.components = options.components;
-  d.shading = shading;
-  renderer->draw(scene, d);
-  Image img = fb.read();
-  renderer->setScene(Scene{});  // release the meshes' buffers
-  return img;
 }
 
 }  // namespace illum::gl

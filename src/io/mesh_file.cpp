@@ -52,7 +52,7 @@ __attribute__((visibility("default"))) void aiAssertViolation(const char* expres
                                                               const char* file, int line) {
   std::string where = file ? file : "?";
   where = where.substr(where.find_last_of('/') + 1);
-  throw std::runtime_error(std::string("assimp failed its internal check \"") +
+  throw illum::BackendError(std::string("assimp failed its internal check \"") +
                            (expression ? expression : "?") + "\" (" + where + ":" +
                            std::to_string(line) + ")");
 }

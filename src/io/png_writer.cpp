@@ -4,8 +4,10 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <stdexcept>
+#include <cassert>
 #include <utility>
+
+#include "illum/error.h"
 
 namespace illum {
 namespace {
@@ -54,7 +56,7 @@ Band compressBand(const std::uint8_t* rows, const std::uint8_t* above, std::size
   band.adler = adler32(1L, reinterpret_cast<const Bytef*>(raw.data()), static_cast<uInt>(raw.size()));
   z_stream z{};
   if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::runtime_error("zlib: deflateInit2 failed");
+    throw BackendError("zlib: deflateInit2 failed");
   band.deflated.resize(deflateBound(&z, static_cast<uLong>(raw.size())) + 16);
   z.next_in = reinterpret_cast<Bytef*>(raw.data());
   z.avail_in = static_cast<uInt>(raw.size());
@@ -63,7 +65,7 @@ Band compressBand(const std::uint8_t* rows, const std::uint8_t* above, std::size
   const int rc = deflate(&z, last ? Z_FINISH : Z_FULL_FLUSH);
   band.deflated.resize(band.deflated.size() - z.avail_out);
   deflateEnd(&z);
-  if (rc != (last ? Z_STREAM_END : Z_OK)) throw std::runtime_error("zlib: deflate failed");
+  if (rc != (last ? Z_STREAM_END : Z_OK)) throw BackendError("zlib: deflate failed");
   return band;
 }
 
@@ -89,7 +91,7 @@ void PngEncoder::chunk(const char type[4], const std::string& data) {
 
 void PngEncoder::addRows(const std::uint8_t* rgb, int rows) {
   if (rows <= 0) return;
-  if (rowsDone_ + rows > height_) throw std::logic_error("PngEncoder: more rows than the height");
+  assert(rowsDone_ + rows <= height_ && "PngEncoder: more rows than the height");
   const std::size_t stride = static_cast<std::size_t>(width_) * 3;
   const int bands = (rows + kRowsPerBand - 1) / kRowsPerBand;
   std::vector<Band> out(static_cast<std::size_t>(bands));
@@ -117,7 +119,7 @@ void PngEncoder::addRows(const std::uint8_t* rgb, int rows) {
 }
 
 void PngEncoder::finish() {
-  if (rowsDone_ != height_) throw std::logic_error("PngEncoder: fewer rows than the height");
+  assert(rowsDone_ == height_ && "PngEncoder: fewer rows than the height");
   std::string tail;  // the Adler-32 of the whole stream ends the zlib data
   put32(tail, static_cast<std::uint32_t>(adler_));
   chunk("IDAT", tail);

@@ -5,13 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <mutex>
 #include <vector>
 
 #include <stb_truetype.h>
+
+#include "illum/log.h"
 
 namespace illum {
 namespace {
@@ -35,9 +36,8 @@ const Font& font() {
       if (f.ok) break;
     }
     if (!f.ok)
-      std::fprintf(stderr,
-                   "illum: warning: font DejaVuSans.ttf not found (package fonts-dejavu-core); "
-                   "labels are left out\n");
+      logMessage(LogLevel::Warning,
+                 "font DejaVuSans.ttf not found (package fonts-dejavu-core); labels are left out");
   });
   return f;
 }

@@ -12,6 +12,9 @@ png_size() { python3 -c "import struct,sys;d=open(sys.argv[1],'rb').read(24);pri
 
 "$illum" --help >help.txt; check "--help" 0 $?
 grep -q "render" help.txt && grep -q "figure" help.txt && grep -q "decompose" help.txt || { echo "FAIL: help lists the commands"; fail=1; }
+for code in "0 success" "1 bad input" "2 bad usage" "3 internal error" "130 interrupted"; do
+  grep -q "$code" help.txt || { echo "FAIL: help documents exit code $code"; fail=1; }
+done
 for c in render figure decompose; do "$illum" $c --help >/dev/null; check "$c --help" 0 $?; done
 "$illum" >/dev/null 2>&1; check "no subcommand" 2 $?
 "$illum" render 2>/dev/null; check "render without scene" 2 $?

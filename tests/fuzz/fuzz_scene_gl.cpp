@@ -1,5 +1,5 @@
-// Fuzz harness: the OpenGL renderer, headless through EGL (illum::gl::renderGl keeps one
-// context for the process). An input that starts with '{' (after blanks) is JSON text;
+// Fuzz harness: the OpenGL renderer, headless through EGL (one illum::gl::HeadlessRenderer,
+// its context and shaders, for the whole run). An input that starts with '{' (after blanks) is JSON text;
 // any other input is read as choices of the scene generator (scene_generator.h). The scene
 // is parsed, its work bounded (fuzz_scene_common.h) and drawn at 8x8, per pixel or per
 // vertex (from the input's hash), as `illum render --renderer gl` does.
@@ -11,10 +11,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "fuzz_scene_common.h"
 #include "illum/gl/context.h"
+#include "illum/gl/headless.h"
 #include "illum/gl/renderer.h"
 #include "scene_generator.h"
 
@@ -28,25 +30,28 @@ bool looksLikeJson(const std::uint8_t* data, std::size_t size) {
   return false;
 }
 
-// Whether OpenGL works here: one frame of the empty scene, once per process.
-bool haveContext() {
-  static const bool ok = [] {
+// The harness's renderer, made once per process; null when OpenGL does not work here.
+illum::gl::HeadlessRenderer* headless() {
+  static const std::unique_ptr<illum::gl::HeadlessRenderer> renderer =
+      []() -> std::unique_ptr<illum::gl::HeadlessRenderer> {
     try {
-      (void)illum::gl::renderGl(illum::Scene{}, illum::RenderOptions(8, 8));
-      return true;
+      auto r = std::make_unique<illum::gl::HeadlessRenderer>();
+      (void)r->render(illum::Scene{}, illum::RenderOptions(8, 8));
+      return r;
     } catch (const illum::gl::GlError& e) {
       std::fprintf(stderr, "fuzz_scene_gl: no OpenGL context (%s); every input is accepted\n",
                    e.what());
-      return false;
+      return nullptr;
     }
   }();
-  return ok;
+  return renderer.get();
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size > (1u << 20) || !haveContext()) return 0;
+  illum::gl::HeadlessRenderer* renderer = headless();
+  if (size > (1u << 20) || !renderer) return 0;
   const std::string text = looksLikeJson(data, size)
                                ? std::string(reinterpret_cast<const char*>(data), size)
                                : illum_fuzz::generateScene(data, size < 4096 ? size : 4096);
@@ -61,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (hash >> 12) % 2 ? illum::gl::Shading::PerVertex : illum::gl::Shading::PerPixel;
   illum_fuzz::expectingInputErrors([&] {
     (void)illum::gl::glOmissions(scene);
-    (void)illum::gl::renderGl(scene, options, shading);
+    (void)renderer->render(scene, options, shading);
   });
   return 0;
 }

@@ -6,10 +6,12 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <thread>
 #include <glm/trigonometric.hpp>
 
 #include "illum/gl/shader.h"
 #include "illum/gl/context.h"
+#include "illum/gl/headless.h"
 #include "illum/gl/renderer.h"
 #include "gl/mesh_topology.h"
 #include "illum/primitives.h"
@@ -38,11 +40,26 @@ double fractionWithin(const Image8& a, const Image8& b, int tol, int* worst = nu
   return double(ok) / n;
 }
 
+// How many pixels of two images of one size differ.
+std::size_t differingPixels(const Image8& a, const Image8& b) {
+  EXPECT_EQ(a.rgb.size(), b.rgb.size());
+  std::size_t n = 0;
+  for (std::size_t p = 0; p + 2 < a.rgb.size() && p + 2 < b.rgb.size(); p += 3)
+    n += a.rgb[p] != b.rgb[p] || a.rgb[p + 1] != b.rgb[p + 1] || a.rgb[p + 2] != b.rgb[p + 2];
+  return n;
+}
+
+// One headless context and renderer for the whole test program, which draws many pictures.
+gl::HeadlessRenderer& headless() {
+  static gl::HeadlessRenderer h;
+  return h;
+}
+
 void expectGlMatchesCpu(const Scene& s, int w, int h, std::optional<Model> model = {}) {
   RenderOptions o(w, h);
   o.model = model;
   const Image8 cpu = to8bit(render(s, o));
-  const Image8 gpu = to8bit(gl::renderGl(s, o));
+  const Image8 gpu = to8bit(headless().render(s, o));
   int worst = 0;
   const double f = fractionWithin(cpu, gpu, 3, &worst);
   EXPECT_GE(f, 0.99) << "worst " << worst;
@@ -56,7 +73,7 @@ const char* kScenes[] = {"scenes/sphere.json", "scenes/primitives.json", "scenes
 TEST(GlParity, SharedFormulasEvaluatedByGlslEqualTheCpp) {
   // A fragment shader evaluates illum_specular / illum_diffuse over a grid of
   // (N·w, −u·w_r, shine) in the same configuration as the C++ below.
-  gl::renderGl(Scene{}, RenderOptions(1, 1));  // makes the shared headless context current
+  headless().makeCurrent();  // the tests' shared headless context
   const char* body = R"(
     out vec4 fragColor;
     uniform int uModel;
@@ -156,8 +173,8 @@ TEST(GlParity, PerVertexDiffersFromPerPixelWhereTheoryPredicts) {
   Object coarse = Object::meshObject(makeSphere(1.0f, 12), Material(glm::vec3(0.2f, 0.4f, 0.9f), 0.1f, 0.6f, 0.8f, 0.95f));
   s.objects.push_back(coarse);
   const RenderOptions o(160, 120);
-  const Image8 pix = to8bit(gl::renderGl(s, o, gl::Shading::PerPixel));
-  const Image8 ver = to8bit(gl::renderGl(s, o, gl::Shading::PerVertex));
+  const Image8 pix = to8bit(headless().render(s, o, gl::Shading::PerPixel));
+  const Image8 ver = to8bit(headless().render(s, o, gl::Shading::PerVertex));
   // At the image centre the ray meets the sphere where N, w and v coincide: the per-pixel
   // highlight is at its peak there; Gouraud only sees it at vertices.
   const int cx = 80, cy = 60;
@@ -168,13 +185,13 @@ TEST(GlParity, PerVertexDiffersFromPerPixelWhereTheoryPredicts) {
   EXPECT_GE(fractionWithin(pix, to8bit(render(s, o)), 3), 0.99);
   // A diffuse-only material: per-vertex stays close to per-pixel everywhere but at facet edges.
   s.objects[0].material = Material(glm::vec3(0.2f, 0.4f, 0.9f), 0.1f, 0.8f, 0.0f, 0.5f);
-  const Image8 pd = to8bit(gl::renderGl(s, o, gl::Shading::PerPixel));
-  const Image8 vd = to8bit(gl::renderGl(s, o, gl::Shading::PerVertex));
+  const Image8 pd = to8bit(headless().render(s, o, gl::Shading::PerPixel));
+  const Image8 vd = to8bit(headless().render(s, o, gl::Shading::PerVertex));
   EXPECT_GE(fractionWithin(pd, vd, 12), 0.98);
 }
 
 TEST(GlErrors, BrokenShaderGivesAOneLineErrorWithTheDriverLog) {
-  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  headless().makeCurrent();
   try {
     gl::buildProgram("broken", gl::assembleStage("void main() { gl_Position = vec4(undefinedThing); }", false),
                      gl::assembleStage("out vec4 c; void main() { c = vec4(1.0); }", false));
@@ -185,6 +202,29 @@ TEST(GlErrors, BrokenShaderGivesAOneLineErrorWithTheDriverLog) {
     EXPECT_NE(m.find("undefinedThing"), std::string::npos) << m;
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
   }
+}
+
+TEST(GlHeadless, EachRendererOwnsItsContext) {
+  // renderGl makes a context for its one picture and releases it: the pixels are those of a
+  // renderer kept for many, and the kept one goes on working after the other's context ends.
+  const Scene s = loadScene(std::string(ILLUM_SOURCE_DIR) + "/scenes/primitives.json");
+  const RenderOptions o(96, 72);
+  const Image8 kept = to8bit(headless().render(s, o));
+  EXPECT_EQ(differingPixels(kept, to8bit(gl::renderGl(s, o))), 0u);
+  {
+    gl::HeadlessRenderer other;
+    EXPECT_EQ(differingPixels(kept, to8bit(other.render(s, o))), 0u);
+    EXPECT_EQ(differingPixels(kept, to8bit(headless().render(s, o))), 0u);  // both alive
+  }
+  EXPECT_EQ(differingPixels(kept, to8bit(headless().render(s, o))), 0u);
+  // One object per thread: two threads drawing at once give the same pixels.
+  Image8 a, b;
+  std::thread t1([&] { a = to8bit(gl::HeadlessRenderer().render(s, o)); });
+  std::thread t2([&] { b = to8bit(gl::HeadlessRenderer().render(s, o, gl::Shading::PerVertex)); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(differingPixels(kept, a), 0u);
+  EXPECT_EQ(differingPixels(to8bit(headless().render(s, o, gl::Shading::PerVertex)), b), 0u);
 }
 
 TEST(GlErrors, ForcingAMissingPlatformIsAClearError) {
@@ -221,17 +261,10 @@ Image drawWith(gl::Renderer& r, const Scene& s, int w, int h, bool cull, bool wi
   return img;
 }
 
-std::size_t differingPixels(const Image8& a, const Image8& b) {
-  std::size_t n = 0;
-  for (std::size_t p = 0; p < a.rgb.size(); p += 3)
-    n += a.rgb[p] != b.rgb[p] || a.rgb[p + 1] != b.rgb[p + 1] || a.rgb[p + 2] != b.rgb[p + 2];
-  return n;
-}
-
 }  // namespace
 
 TEST(GlCulling, SolidsSeenFromOutsideAreCulledWithTheSamePixels) {
-  gl::renderGl(Scene{}, RenderOptions(1, 1));  // makes the shared headless context current
+  headless().makeCurrent();  // the tests' shared headless context
   Scene s;
   const Material red(glm::vec3(0.85f, 0.25f, 0.15f), 0.1f, 0.5f, 0.5f, 0.8f);
   s.objects.push_back(Object::meshObject(makeTorus(1.5f, 0.6f, 64), red));
@@ -257,7 +290,7 @@ TEST(GlCulling, SolidsSeenFromOutsideAreCulledWithTheSamePixels) {
 }
 
 TEST(GlCulling, NotFromInsideASolidNorWhereTheNearPlaneOpensIt) {
-  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  headless().makeCurrent();
   Scene s;
   // A big sphere around the camera: only its inside (back faces) can be seen.
   s.objects.push_back(Object::meshObject(makeSphere(20.0f, 48), Material(glm::vec3(0.3f, 0.7f, 0.4f), 0.2f, 0.6f, 0.3f, 0.5f)));
@@ -312,7 +345,7 @@ std::size_t meshTriangles(const Scene& s) {
 }  // namespace
 
 TEST(GlCulling, CpuCullingDropsTrianglesButNoPixel) {
-  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  headless().makeCurrent();
   Scene s;
   const Material red(glm::vec3(0.85f, 0.25f, 0.15f), 0.1f, 0.5f, 0.5f, 0.8f);
   s.objects.push_back(Object::meshObject(makeTorus(1.5f, 0.6f, 300), red));  // 90,000 small triangles
@@ -344,7 +377,7 @@ TEST(GlCulling, CpuCullingDropsTrianglesButNoPixel) {
 }
 
 TEST(GlCulling, CpuCullingWithTheEyeAmongTheTriangles) {
-  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  headless().makeCurrent();
   Scene s;
   // The eye inside a tessellated sphere, a torus cut by the near plane and partly behind the
   // eye, a plane running under the eye to the far plane.
@@ -367,7 +400,7 @@ TEST(GlCulling, CpuCullingWithTheEyeAmongTheTriangles) {
 }
 
 TEST(GlCulling, CpuCullingOfOneMeshDrawnTwiceInAFrame) {
-  gl::renderGl(Scene{}, RenderOptions(1, 1));
+  headless().makeCurrent();
   gl::Renderer r;
   const gl::Renderer::MeshHandle torus = r.uploadMesh(makeTorus(1.0f, 0.4f, 200));
   const Material m(glm::vec3(0.4f, 0.5f, 0.9f), 0.1f, 0.6f, 0.5f, 0.7f);

@@ -4,16 +4,17 @@
 // viewer, a GLFW window. The renderer only assumes a current context.
 
 #include <memory>
-#include <stdexcept>
 #include <string>
+
+#include "illum/error.h"
 
 namespace illum::gl {
 
 /// An OpenGL problem that stops rendering (no display, no context, a shader that does not
 /// compile); what() is one line.
-class GlError : public std::runtime_error {
+class GlError : public Error {
  public:
-  explicit GlError(const std::string& m) : std::runtime_error(m) {}
+  explicit GlError(const std::string& m) : Error(m) {}
 };
 
 /// An OpenGL context that can be made current on the calling thread.
@@ -37,12 +38,15 @@ enum class Profile {
 /// =surfaceless forces one. Throws GlError saying what is missing.
 std::unique_ptr<Context> createHeadlessContext(Profile profile = Profile::Core);
 
-/// For programs that draw frame after frame (the viewer, the program API, libg3x, the
-/// benchmarks): keeps the memory freed at the end of a frame in the process (glibc's trim
+/// For programs that draw frame after frame (the viewer, libg3x programs, the benchmarks,
+/// a program-API program drawing big meshes): keeps the memory freed at the end of a frame in the process (glibc's trim
 /// threshold raised to 512 MiB) instead of handing it back to the system. A software
 /// rasteriser (llvmpipe) allocates and frees its per-frame memory every frame, and faulting
 /// it in again doubled the frame time of a million-triangle mesh on this project's machine
-/// (docs/performance.md). Process-wide; nothing happens outside glibc.
+/// (docs/performance.md). Process-wide, so it is the application's choice: the renderer
+/// libraries (core, io, cpu, gl) never call it; applications do (the viewer, gl_bench), and
+/// so do the window layer's loops that run a program's frames for it (the program API,
+/// libg3x's g3x_MainStart, for C programs that cannot call it). Nothing happens outside glibc.
 void keepFrameMemory();
 
 }  // namespace illum::gl

@@ -1,12 +1,14 @@
 #pragma once
 // The real-time OpenGL renderer (OpenGL 3.3 core, GLSL 330): the same scenes, models and
 // formulas as the CPU renderer — the shaders embed include/illum/shading/illumination.glsl.
-// Assumes a current context (see context.h); meshes are uploaded once by setScene.
+// Assumes a current context (see context.h); meshes are uploaded once by setScene. For
+// pictures without a window, illum/gl/headless.h owns a context and a renderer.
 
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "illum/gl/framebuffer.h"
 #include "illum/image.h"
 #include "illum/overlay.h"
 #include "illum/render_options.h"
@@ -67,7 +69,7 @@ class Renderer {
   /// Compiles the shaders; throws GlError with the driver's log if one fails. With
   /// findSolids (default) each upload checks whether the mesh bounds a solid, so that
   /// frames can cull its back faces (about 0.07 s per million triangles, repaid within a
-  /// few frames; renderGl, which draws one frame, leaves it off).
+  /// few frames; HeadlessRenderer, which draws one frame a picture, leaves it off).
   explicit Renderer(bool findSolids = true);
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -81,7 +83,8 @@ class Renderer {
   /// Uploads the scene's meshes into buffers (once; call again when the geometry changes).
   void setScene(const Scene& scene);
   /// Draws the scene (materials, lights and camera are read each frame, without allocating)
-  /// into the bound framebuffer; clears it with the background first.
+  /// into the bound framebuffer; clears it with the background first. The scene must have
+  /// the objects setScene saw (asserted).
   void draw(const Scene& scene, const DrawOptions& options);
 
   // The same, piece by piece (the program API's immediate style):
@@ -114,33 +117,9 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-/// An offscreen framebuffer (float colour + depth) of the given size, bound while alive.
-class Framebuffer {
- public:
-  Framebuffer(int width, int height);
-  ~Framebuffer();
-  Framebuffer(const Framebuffer&) = delete;
-  Framebuffer& operator=(const Framebuffer&) = delete;
-  /// Binds it as the draw and read framebuffer.
-  void bind();
-  /// Reads the colour back, row 0 at the top, as linear floats.
-  Image read() const;
-  /// Copies the colour into the window's framebuffer with its lower-left corner at (x, y).
-  void blitToWindow(int x, int y) const;
-
- private:
-  unsigned fbo_ = 0, color_ = 0, depth_ = 0;
-  int width_, height_;
-};
-
 /// What the OpenGL renderer leaves out of this scene (it draws the local model with the
 /// materials' plain colours): one note per kind, e.g. "shadows, mirrors and refraction need
 /// the CPU renderer"; empty when it draws the scene whole.
 std::vector<std::string> glOmissions(const Scene& scene);
-
-/// Renders a scene headless with OpenGL (EGL context created on first use and kept).
-/// Throws GlError when no context can be made.
-Image renderGl(const Scene& scene, const RenderOptions& options,
-               Shading shading = Shading::PerPixel);
 
 }  // namespace illum::gl

@@ -17,9 +17,10 @@ class PngEncoder {
   using Sink = std::function<void(const char* data, std::size_t n)>;
   /// Writes the signature and header at once.
   PngEncoder(int width, int height, Sink out);
-  /// Appends `rows` rows (3 bytes per pixel); the rows must total the height in the end.
+  /// Appends `rows` rows (3 bytes per pixel); the rows must total the height in the end
+  /// (asserted). Throws BackendError when zlib fails.
   void addRows(const std::uint8_t* rgb, int rows);
-  /// Writes the end of the stream; call once all rows were added.
+  /// Writes the end of the stream; call once all rows were added (asserted).
   void finish();
 
  private:
