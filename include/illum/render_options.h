@@ -16,7 +16,10 @@ struct RenderOptions {
   int components = AllComponents;    ///< component mask (default all three)
   std::optional<int> samples;        ///< samples per pixel; overrides raytrace.samples when set
   bool progress = false;             ///< progress bar on stderr (a terminal only; default off)
-  /// Polled by workers; when it returns true rendering stops and throws Interrupted.
+  /// Polled by the CPU renderer before each tile of 16x16 pixels, from its worker threads at
+  /// once: it must be thread-safe (read a std::atomic, never unguarded state). Once it returns
+  /// true the render stops and throws Interrupted. Empty by default (never cancelled); the
+  /// OpenGL renderer, which draws a picture in one call, does not poll it.
   std::function<bool()> cancelled;
 
   RenderOptions() = default;

@@ -3,12 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "illum/primitives.h"
 #include "illum/cpu/render.h"
+#include "illum/error.h"
+#include "illum/primitives.h"
 
 using namespace illum;
 
@@ -173,4 +175,45 @@ TEST(Render, SeveralLightsAddUp) {
   const Image b = render(two, size(51, 41));
   EXPECT_NEAR(b.at(25, 20).x, 2.0f * a.at(25, 20).x, 1e-5f);
   EXPECT_NEAR(a.at(25, 20).x, 0.4f * 0.5f, 1e-4f);
+}
+
+TEST(Render, OneSampleIsUnclampedSeveralAreTheMeanOfClampedSamples) {
+  // No light: every point of the sphere has the ambient colour ambient·ambi·color =
+  // (4, 1, 0.25)·0.5·1 = (2, 0.5, 0.125), a value above 1 in red (model.md §2).
+  Material m(glm::vec3(1.0f), 0.5f, 0.5f, 0.5f, 0.5f);
+  Scene s = oneSphere(m);
+  s.lights.clear();
+  s.ambient = glm::vec3(4.0f, 1.0f, 0.25f);
+  const glm::vec3 raw(2.0f, 0.5f, 0.125f), clamped(1.0f, 0.5f, 0.125f);
+  // One sample, through the pixel centre: the value itself, unclamped (render.h).
+  const Image one = render(s, size(41, 31));
+  EXPECT_EQ(one.at(20, 15), raw);
+  // Four samples: each is clamped to [0,1] first, then the four are averaged, so a pixel is
+  // k/4 of the clamped colour where k of its samples meet the sphere (the background is
+  // black); averaging the raw values would give k/4 of (2, 0.5, 0.125) instead.
+  RenderOptions four = size(41, 31);
+  four.samples = 4;
+  const Image img = render(s, four);
+  EXPECT_EQ(img.at(20, 15), clamped);  // inside the silhouette: all four samples hit
+  int partial = 0;
+  for (const glm::vec3& p : img.pixels) {
+    const float k = p.z / clamped.z * 4.0f;  // hits, from the blue channel (never clamped)
+    EXPECT_NEAR(k, std::round(k), 1e-4f);
+    EXPECT_NEAR(p.x, std::round(k) / 4.0f * clamped.x, 1e-6f);
+    EXPECT_NEAR(p.y, std::round(k) / 4.0f * clamped.y, 1e-6f);
+    partial += std::round(k) > 0.0f && std::round(k) < 4.0f;
+  }
+  EXPECT_GT(partial, 10) << "the silhouette has pixels some samples miss";
+}
+
+TEST(Render, CancelledIsPolledFromWorkersAndStopsTheRender) {
+  // RenderOptions::cancelled is called by the worker threads at once: an atomic counter.
+  std::atomic<int> polls{0};
+  RenderOptions o = size(256, 256);  // 256 tiles
+  o.cancelled = [&polls] { return polls.fetch_add(1, std::memory_order_relaxed) >= 20; };
+  EXPECT_THROW(render(oneSphere(Material()), o), Interrupted);
+  EXPECT_GE(polls.load(), 21);
+  EXPECT_LT(polls.load(), 256) << "workers stop polling once one saw the request";
+  o.cancelled = [] { return false; };
+  EXPECT_NO_THROW(render(oneSphere(Material()), o));
 }

@@ -13,7 +13,12 @@
 
 namespace illum {
 
-/// Renders the scene into a linear float image (values unclamped).
+/// Renders the scene into a linear float image. With one sample per pixel (the default: a
+/// ray through the pixel centre) a pixel is the shaded value itself, unclamped (lights may add
+/// up beyond 1). With several (RenderOptions::samples or raytrace.samples > 1) a pixel is the
+/// mean of its samples, each clamped to [0,1] per channel first, so it lies in [0,1]: a
+/// sample brighter than white counts as white, as on screen. Overlays are drawn over either.
+/// Throws InputError (the size, the samples) and Interrupted (RenderOptions::cancelled).
 Image render(const Scene& scene, const RenderOptions& options = {});
 
 /// Renders the scene top to bottom in bands of `bandRows` rows and hands each band (the
