@@ -3,6 +3,7 @@
 # registered here by name:
 #   illum_tests     GoogleTest, no OpenGL context (core, io, cpu, and gl's CPU-side parts)
 #   illum_gl_tests  GoogleTest, with an OpenGL context (headless through EGL)
+#   illum_window_tests  GoogleTest, the window layer without a display (key table, docs)
 #   g3x_tests       GoogleTest, linking libg3x.so only
 #   cli.<script>    each tests/cli/<script>.sh, run with the illum executable, the source tree
 #                   and a scratch folder
@@ -31,6 +32,12 @@ foreach(binary illum_tests illum_gl_tests)
     ILLUM_TEST_TMP="${PROJECT_BINARY_DIR}/test-tmp")
   illum_defaults(${binary})
 endforeach()
+# The window layer's key table, its help and docs, and the headless frame count (no display).
+add_executable(illum_window_tests window/actions_test.cpp)
+target_link_libraries(illum_window_tests PRIVATE illum::window glfw GTest::gtest GTest::gtest_main)
+target_compile_definitions(illum_window_tests PRIVATE ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+illum_defaults(illum_window_tests)
+gtest_discover_tests(illum_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 # The libg3x layer's own tests link libg3x.so only (it contains the other libraries).
 target_link_libraries(g3x_tests PRIVATE illum::g3x GTest::gtest GTest::gtest_main)
 illum_defaults(g3x_tests)

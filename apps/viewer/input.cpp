@@ -20,25 +20,19 @@ void ViewState::readCamera() {
   dist = o.dist;
 }
 
-void mouseDrag(ViewState& s, double x, double y) {
-  const float dx = static_cast<float>(x - s.lastX), dy = static_cast<float>(y - s.lastY);
-  s.lastX = x;
-  s.lastY = y;
-  if (std::abs(x - s.pressX) + std::abs(y - s.pressY) > 2.0) s.dragged = true;
-  if (s.leftDown) {
-    if (s.mouseMovesLight && !s.scene.lights.empty()) {
-      orbitLight(s.scene.lights[static_cast<std::size_t>(s.selectedLight)], dx, dy);
-    } else {
-      Orbit o{s.theta, s.phi, s.dist};
-      o.drag(dx, dy);
-      s.theta = o.theta;
-      s.phi = o.phi;
-      s.applyCamera();
-    }
-  } else if (s.middleDown) {
-    panCamera(s.scene.camera, dx, dy, s.viewHeight);
+void orbitDrag(ViewState& s, float dx, float dy) {
+  if (s.mouseMovesLight && !s.scene.lights.empty()) {
+    orbitLight(s.scene.lights[static_cast<std::size_t>(s.selectedLight)], dx, dy);
+    return;
   }
+  Orbit o{s.theta, s.phi, s.dist};
+  o.drag(dx, dy);
+  s.theta = o.theta;
+  s.phi = o.phi;
+  s.applyCamera();
 }
+
+void panDrag(ViewState& s, float dx, float dy) { panCamera(s.scene.camera, dx, dy, s.viewHeight); }
 
 void mouseWheel(ViewState& s, double steps) {
   if (s.mouseMovesLight && !s.scene.lights.empty()) {

@@ -5,8 +5,10 @@
 
 namespace illum::viewer {
 
-/// Left-drag: orbit the camera (or the light) by 0.005 rad per pixel; middle-drag: pan.
-void mouseDrag(ViewState& s, double x, double y);
+/// Left drag by (dx, dy) pixels: orbit the camera (or the light) by 0.005 rad per pixel.
+void orbitDrag(ViewState& s, float dx, float dy);
+/// Middle drag by (dx, dy) pixels: pan the camera and its target across the view.
+void panDrag(ViewState& s, float dx, float dy);
 /// Wheel: dist ×1.05 per step up, ÷1.05 per step down (libg3x 6e), camera or light.
 void mouseWheel(ViewState& s, double steps);
 /// A left click without drag: probe the surface point under (x, y).

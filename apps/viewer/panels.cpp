@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <string>
 
 #include "illum/shading/shading.h"
+#include "illum/window/actions.h"
 
 namespace illum::viewer {
 namespace {
@@ -150,19 +152,8 @@ void drawHelp(ViewState& s) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.8f);
   ImGui::Begin("help", &s.showHelp, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
-  ImGui::TextUnformatted(
-      "ESC, Ctrl+q   quit\n"
-      "?             this help\n"
-      "Ctrl+f        full screen\n"
-      "Ctrl+r        axes\n"
-      "Ctrl+w        black / white background\n"
-      "Ctrl+p        PNG snapshot, Ctrl+j JPEG (name-YYMMDD-HHMM.NN)\n"
-      "x/X y/Y z/Z   move the light -/+ 0.125 along the axes\n"
-      "SPACE         start / stop the animation (the light turns about Z)\n"
-      "TAB           filled / wireframe\n"
-      "l             mouse moves the camera / the light (also right click)\n"
-      "left drag     orbit (0.005 rad per pixel), wheel zoom (x/÷ 1.05)\n"
-      "middle drag   pan; left click: probe a surface point");
+  static const std::string keys = window::helpText(window::kViewer);  // from the table
+  ImGui::TextUnformatted(keys.c_str(), keys.c_str() + keys.size() - 1);  // without the last \n
   ImGui::Separator();
   const Camera& c = s.scene.camera;
   ImGui::Text("camera (%.3f, %.3f, %.3f)  theta %.3f phi %.3f dist %.3f", c.position.x, c.position.y,

@@ -37,13 +37,9 @@ struct ViewState {
   bool showNormals = false;      ///< overlay arrows along the surfaces' normals
   float lightSpin = 0.5f;        ///< radians per second about Z while animating
 
-  // Mouse.
-  bool leftDown = false, middleDown = false, dragged = false;
-  double pressX = 0, pressY = 0, lastX = 0, lastY = 0;
-  // The pointer as the motion events give it (a press uses this, not the pointer's position
-  // when the press is handled, which a loaded machine may process after later moves).
-  double pointerX = 0, pointerY = 0;
-  bool pointerKnown = false;
+  // Asked by Ctrl+p / Ctrl+j, written after the next frame is drawn (the mouse and the other
+  // keys are the window loop's: illum/window/loop.h).
+  bool pendingPng = false, pendingJpg = false;
 
   Probe probe;
   std::unique_ptr<Picker> picker;  ///< rebuilt when the geometry changes

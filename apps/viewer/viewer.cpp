@@ -18,6 +18,8 @@
 
 #include "illum/error.h"
 #include "illum/gl/renderer.h"
+#include "illum/window/actions.h"
+#include "illum/window/loop.h"
 #include "illum/window/window.h"
 #include "illum/interaction.h"
 #include "illum/scene_file.h"
@@ -44,8 +46,6 @@ long long mtimeOf(const std::string& path) {
          (static_cast<long long>(st.st_ino) << 32);
 }
 
-ViewState* stateOf(GLFWwindow* w) { return static_cast<ViewState*>(glfwGetWindowUserPointer(w)); }
-
 void snapshot(ViewState& s, const gl::Framebuffer& fb, const std::string& ext) {
   try {
     const std::string name = saveSnapshot(to8bit(fb.read()), s.sceneName, ext);
@@ -55,82 +55,6 @@ void snapshot(ViewState& s, const gl::Framebuffer& fb, const std::string& ext) {
     s.status = e.what();
     std::fprintf(stderr, "illum view: %s\n", e.what());
   }
-}
-
-struct Pending {  // actions requested by keys, done in the frame loop with the GL state at hand
-  bool png = false, jpg = false, fullscreen = false;
-} gPending;
-
-void onKey(GLFWwindow* w, int key, int, int action, int mods) {
-  ViewState& s = *stateOf(w);
-  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-  if (ImGui::GetIO().WantCaptureKeyboard) return;
-  const bool ctrl = mods & GLFW_MOD_CONTROL;
-  if (key == GLFW_KEY_ESCAPE || (ctrl && key == GLFW_KEY_Q)) glfwSetWindowShouldClose(w, GLFW_TRUE);
-  else if (ctrl && key == GLFW_KEY_F) gPending.fullscreen = true;
-  else if (ctrl && key == GLFW_KEY_R) s.showAxes = !s.showAxes;
-  else if (ctrl && key == GLFW_KEY_W) {
-    // libg3x: bkg = 1 − bkg (black <-> white).
-    const float lum = (s.scene.background.r + s.scene.background.g + s.scene.background.b) / 3.0f;
-    s.scene.background = glm::vec3(lum < 0.5f ? 1.0f : 0.0f);
-  } else if (ctrl && key == GLFW_KEY_P) gPending.png = true;
-  else if (ctrl && key == GLFW_KEY_J) gPending.jpg = true;
-  else if (key == GLFW_KEY_TAB && action == GLFW_PRESS) s.draw.wireframe = !s.draw.wireframe;
-  else if (key == GLFW_KEY_SPACE && action == GLFW_PRESS) s.animate = !s.animate;
-}
-
-void onChar(GLFWwindow* w, unsigned int c) {
-  ViewState& s = *stateOf(w);
-  if (ImGui::GetIO().WantCaptureKeyboard) return;
-  switch (c) {
-    case '?': s.showHelp = !s.showHelp; break;
-    case 'x': moveLight(s, glm::vec3(-kLightStep, 0, 0)); break;
-    case 'X': moveLight(s, glm::vec3(kLightStep, 0, 0)); break;
-    case 'y': moveLight(s, glm::vec3(0, -kLightStep, 0)); break;
-    case 'Y': moveLight(s, glm::vec3(0, kLightStep, 0)); break;
-    case 'z': moveLight(s, glm::vec3(0, 0, -kLightStep)); break;
-    case 'Z': moveLight(s, glm::vec3(0, 0, kLightStep)); break;
-    case 'l': s.mouseMovesLight = !s.mouseMovesLight; break;
-    default: break;
-  }
-}
-
-void onMouseButton(GLFWwindow* w, int button, int action, int) {
-  ViewState& s = *stateOf(w);
-  double x = s.pointerX, y = s.pointerY;
-  if (!s.pointerKnown) glfwGetCursorPos(w, &x, &y);
-  if (action == GLFW_PRESS && (ImGui::GetIO().WantCaptureMouse || x >= s.viewWidth || y >= s.viewHeight)) return;
-  const bool down = action == GLFW_PRESS;
-  if (button == GLFW_MOUSE_BUTTON_LEFT) {
-    if (!down && s.leftDown && !s.dragged) probeAt(s, x, y);
-    s.leftDown = down;
-  } else if (button == GLFW_MOUSE_BUTTON_MIDDLE) {
-    s.middleDown = down;
-  } else if (button == GLFW_MOUSE_BUTTON_RIGHT && down) {
-    s.mouseMovesLight = !s.mouseMovesLight;  // libg3x's right-click menu: mouse -> cam | light
-    s.status = s.mouseMovesLight ? "mouse moves the light" : "mouse moves the camera";
-  }
-  if (down) {
-    s.pressX = s.lastX = x;
-    s.pressY = s.lastY = y;
-    s.dragged = false;
-  }
-}
-
-void onCursor(GLFWwindow* w, double x, double y) {
-  ViewState& s = *stateOf(w);
-  s.pointerX = x;
-  s.pointerY = y;
-  s.pointerKnown = true;
-  if (s.leftDown || s.middleDown) mouseDrag(s, x, y);
-}
-
-void onScroll(GLFWwindow* w, double, double dy) {
-  ViewState& s = *stateOf(w);
-  double x, y;
-  glfwGetCursorPos(w, &x, &y);
-  if (ImGui::GetIO().WantCaptureMouse || x >= s.viewWidth) return;
-  mouseWheel(s, dy);
 }
 
 // Adds to the panel's status what the OpenGL picture leaves out of the scene (gl::glOmissions).
@@ -159,6 +83,7 @@ void reloadIfChanged(ViewState& s, Camera& fileCamera) {
     s.geometryChanged = true;
     s.loadError.clear();
     s.status = "reloaded " + s.scenePath;
+    std::fprintf(stderr, "illum view: reloaded %s\n", s.scenePath.c_str());  // for scripts
     addOmissionNotes(s);
   } catch (const InputError& e) {
     s.loadError = e.what();  // keep showing the last good scene
@@ -233,6 +158,158 @@ void printState(const ViewState& s) {
   std::fflush(stdout);
 }
 
+// The viewer in its window: the table's keys and mouse (illum/window/actions.h, column
+// kViewer) on the view state, and one frame: reload, animation, the 3D view, the panels.
+class ViewerWindow : public window::Frontend {
+ public:
+  ViewerWindow(ViewState& s, const ViewerOptions& o, gl::Renderer& renderer, gl::Framebuffer& fb,
+               Camera& fileCamera)
+      : s_(s), o_(o), renderer_(renderer), fb_(fb), fileCamera_(fileCamera) {
+    overlay_.lines.reserve(64);
+    overlay_.points.reserve(16);
+  }
+  /// 1 when the --screenshot could not be written, else 0.
+  int exitCode() const { return rc_; }
+
+  unsigned frontEnd() const override { return window::kViewer; }
+  bool keyboardCaptured() const override { return ImGui::GetIO().WantCaptureKeyboard; }
+  bool mouseCaptured(double x, double y) const override {
+    return ImGui::GetIO().WantCaptureMouse || x >= s_.viewWidth || y >= s_.viewHeight;
+  }
+
+  void onAction(window::Action a, const window::Event& e) override {
+    using window::Action;
+    ViewState& s = s_;
+    switch (a) {
+      case Action::Help:
+        s.showHelp = !s.showHelp;
+        break;
+      case Action::Axes:
+        s.showAxes = !s.showAxes;
+        break;
+      case Action::Background:
+        s.scene.background = window::toggledBackground(s.scene.background);
+        break;
+      case Action::SnapshotPng:
+        s.pendingPng = true;
+        break;
+      case Action::SnapshotJpg:
+        s.pendingJpg = true;
+        break;
+      case Action::LightXMinus:
+        moveLight(s, glm::vec3(-kLightStep, 0, 0));
+        break;
+      case Action::LightXPlus:
+        moveLight(s, glm::vec3(kLightStep, 0, 0));
+        break;
+      case Action::LightYMinus:
+        moveLight(s, glm::vec3(0, -kLightStep, 0));
+        break;
+      case Action::LightYPlus:
+        moveLight(s, glm::vec3(0, kLightStep, 0));
+        break;
+      case Action::LightZMinus:
+        moveLight(s, glm::vec3(0, 0, -kLightStep));
+        break;
+      case Action::LightZPlus:
+        moveLight(s, glm::vec3(0, 0, kLightStep));
+        break;
+      case Action::Animate:
+        s.animate = !s.animate;
+        break;
+      case Action::Wireframe:
+        s.draw.wireframe = !s.draw.wireframe;
+        break;
+      case Action::MouseMode:  // libg3x's right-click menu: mouse -> cam | light
+        s.mouseMovesLight = !s.mouseMovesLight;
+        s.status = s.mouseMovesLight ? "mouse moves the light" : "mouse moves the camera";
+        break;
+      case Action::Orbit:
+        orbitDrag(s, e.dx, e.dy);
+        break;
+      case Action::Pan:
+        panDrag(s, e.dx, e.dy);
+        break;
+      case Action::Zoom:
+        mouseWheel(s, e.steps);
+        break;
+      case Action::Probe:
+        probeAt(s, e.x, e.y);
+        break;
+      default:
+        break;
+    }
+  }
+
+  bool frame(gl::Window& window) override {
+    ViewState& s = s_;
+    const auto now = std::chrono::steady_clock::now();
+    const float dt = std::chrono::duration<float>(now - last_).count();
+    last_ = now;
+    reloadIfChanged(s, fileCamera_);
+    if (s.animate && !s.scene.lights.empty()) {
+      glm::vec3& p = s.scene.lights[static_cast<std::size_t>(s.selectedLight)].position;
+      const float a = s.lightSpin * dt, c = std::cos(a), sn = std::sin(a);
+      p = glm::vec3(c * p.x - sn * p.y, sn * p.x + c * p.y, p.z);
+    }
+    s.frameMs = s.frameMs > 0 ? 0.9f * s.frameMs + 0.1f * 1000.0f * dt : 1000.0f * dt;
+    if (s.geometryChanged) {
+      renderer_.setScene(s.scene);
+      s.triangles = 0;
+      s.meshes = 0;
+      for (const Object& obj : s.scene.objects)
+        if (obj.kind == Object::Kind::Mesh) {
+          s.triangles += obj.mesh.triangleCount();
+          ++s.meshes;
+        }
+      s.picker.reset();
+      s.probe.active = false;
+      s.geometryChanged = false;
+    }
+    fb_.bind();
+    renderer_.draw(s.scene, s.draw);
+    s.culledMeshes = renderer_.culledDraws();
+    s.submittedTriangles = renderer_.submittedTriangles();
+    buildOverlay(s, overlay_);
+    renderer_.drawOverlay(s.scene, overlay_, s.draw);
+    if (s.pendingPng) snapshot(s, fb_, "png");
+    if (s.pendingJpg) snapshot(s, fb_, "jpg");
+    s.pendingPng = s.pendingJpg = false;
+    ++frame_;
+    if (o_.frames > 0 && frame_ >= o_.frames) {  // --frames N: the last one, then --screenshot
+      if (!o_.screenshot.empty()) {
+        try {
+          writePng(to8bit(fb_.read()), o_.screenshot);
+        } catch (const InputError& e) {
+          std::fprintf(stderr, "illum: %s\n", e.what());
+          rc_ = 1;
+        }
+      }
+      return false;
+    }
+    int fbW = 0, fbH = 0;
+    window.showTopLeft(fb_, o_.height, glm::vec3(0.12f, 0.12f, 0.14f), fbW, fbH);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    if (s.showPanels) drawPanels(s, fbW, fbH);
+    if (s.showHelp) drawHelp(s);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    return true;
+  }
+
+ private:
+  ViewState& s_;
+  const ViewerOptions& o_;
+  gl::Renderer& renderer_;
+  gl::Framebuffer& fb_;
+  Camera& fileCamera_;
+  gl::Overlay overlay_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  int frame_ = 0, rc_ = 0;
+};
+
 }  // namespace
 
 int run(const ViewerOptions& o) {
@@ -268,88 +345,16 @@ int run(const ViewerOptions& o) {
     if (o.frames > 0) glfwSwapInterval(0);
     gl::Renderer renderer;
     gl::Framebuffer fb(o.width, o.height);
-    gl::Overlay overlay;
-    overlay.lines.reserve(64);
-    overlay.points.reserve(16);
-
-    glfwSetWindowUserPointer(window.handle(), &s);
-    glfwSetKeyCallback(window.handle(), onKey);
-    glfwSetCharCallback(window.handle(), onChar);
-    glfwSetMouseButtonCallback(window.handle(), onMouseButton);
-    glfwSetCursorPosCallback(window.handle(), onCursor);
-    glfwSetScrollCallback(window.handle(), onScroll);
+    ViewerWindow front(s, o, renderer, fb, fileCamera);
+    window::Loop loop(window, front);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
     ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);  // chains to the callbacks above
+    ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);  // chains to the loop's callbacks
     ImGui_ImplOpenGL3_Init("#version 330 core");
-
-    auto last = std::chrono::steady_clock::now();
-    int frame = 0;
-    int rc = 0;
-    while (!window.shouldClose()) {
-      glfwPollEvents();
-      const auto now = std::chrono::steady_clock::now();
-      const float dt = std::chrono::duration<float>(now - last).count();
-      last = now;
-      reloadIfChanged(s, fileCamera);
-      if (s.animate && !s.scene.lights.empty()) {
-        glm::vec3& p = s.scene.lights[static_cast<std::size_t>(s.selectedLight)].position;
-        const float a = s.lightSpin * dt, c = std::cos(a), sn = std::sin(a);
-        p = glm::vec3(c * p.x - sn * p.y, sn * p.x + c * p.y, p.z);
-      }
-      s.frameMs = s.frameMs > 0 ? 0.9f * s.frameMs + 0.1f * 1000.0f * dt : 1000.0f * dt;
-      if (s.geometryChanged) {
-        renderer.setScene(s.scene);
-        s.triangles = 0;
-        s.meshes = 0;
-        for (const Object& obj : s.scene.objects)
-          if (obj.kind == Object::Kind::Mesh) {
-            s.triangles += obj.mesh.triangleCount();
-            ++s.meshes;
-          }
-        s.picker.reset();
-        s.probe.active = false;
-        s.geometryChanged = false;
-      }
-      if (gPending.fullscreen) {
-        window.toggleFullscreen();
-        gPending.fullscreen = false;
-      }
-      fb.bind();
-      renderer.draw(s.scene, s.draw);
-      s.culledMeshes = renderer.culledDraws();
-      s.submittedTriangles = renderer.submittedTriangles();
-      buildOverlay(s, overlay);
-      renderer.drawOverlay(s.scene, overlay, s.draw);
-      if (gPending.png) snapshot(s, fb, "png");
-      if (gPending.jpg) snapshot(s, fb, "jpg");
-      gPending.png = gPending.jpg = false;
-      ++frame;
-      if (o.frames > 0 && frame >= o.frames) {
-        if (!o.screenshot.empty()) {
-          try {
-            writePng(to8bit(fb.read()), o.screenshot);
-          } catch (const InputError& e) {
-            std::fprintf(stderr, "illum: %s\n", e.what());
-            rc = 1;
-          }
-        }
-        break;
-      }
-
-      int fbW = 0, fbH = 0;
-      window.showTopLeft(fb, o.height, glm::vec3(0.12f, 0.12f, 0.14f), fbW, fbH);
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      if (s.showPanels) drawPanels(s, fbW, fbH);
-      if (s.showHelp) drawHelp(s);
-      ImGui::Render();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      window.swapBuffers();
-    }
+    loop.run();
+    const int rc = front.exitCode();
     if (o.printState) printState(s);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

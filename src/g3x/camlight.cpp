@@ -1,4 +1,4 @@
-// libg3x's camera and light (shared/LIBG3X.md §1.2, §1.3).
+// libg3x's camera and light (docs/libg3x.md §1.2, §1.3).
 
 #include <epoxy/gl.h>
 
@@ -8,7 +8,7 @@
 
 namespace illum::g3x {
 
-Camera State::camera() const {
+Camera G3xState::camera() const {
   Camera c;
   c.position = glm::vec3(cam.pos->x, cam.pos->y, cam.pos->z);
   c.target = glm::vec3(cam.tar->x, cam.tar->y, cam.tar->z);

@@ -51,7 +51,7 @@ int addAnonymous(const char* fn, Control::Kind kind, const char* name, double in
     warn(std::string(fn) + ": NULL name (control ignored)");
     return -1;
   }
-  State& s = state();
+  G3xState& s = state();
   s.anonymous.push_back(init < 0 ? 0 : init > 1 ? 1 : init);
   return addScroll(fn, kind, name, &s.anonymous.back(), nullptr, 0.0, 1.0, 1.0, info);
 }

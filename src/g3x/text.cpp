@@ -17,18 +17,6 @@
 
 namespace {
 
-int gFontSize = 12;  // 6d: g3x_SelectFont
-
-// 6e: g3x_SetFontAttributes (libg3x: Helvetica 10/12/18, Times 24; the baseline sits
-// v_offset pixels below the given y).
-struct Attributes {
-  int size = 12;
-  int vOffset = 4;
-  char style = 'n';  // 'n', 'b' (drawn twice, 1 pixel apart), 'B' (three times)
-  char pos = 'l';    // 'l', 'c', 'r'
-};
-Attributes gAttr;
-
 struct Box {
   int margin = 0, border = 0;
   G3Xcolor background{0, 0, 0, 0};
@@ -38,8 +26,8 @@ float clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
 
 // Draws `text` with its baseline at window pixel (x, y) ((0,0) = bottom left), aligned by
 // pos; bold repeats it 1 (or 2) pixels to the right; an optional box behind it.
-void drawString(const std::string& text, int x, int y, G3Xcolor col, char pos, int sizePx, int repeats,
-                const Box* box) {
+void drawString(const std::string& text, int x, int y, G3Xcolor col, char pos, int sizePx,
+                int repeats, const Box* box) {
   if (!illum::fontAvailable()) return;  // warned once by the text module
   const float size = static_cast<float>(sizePx);
   const int textW = static_cast<int>(std::ceil(illum::textWidth(text, size))) + repeats;
@@ -55,8 +43,8 @@ void drawString(const std::string& text, int x, int y, G3Xcolor col, char pos, i
   // Coverage of the glyphs: white text on black, row 0 at the top.
   illum::Image mask(w, h);
   for (int k = 0; k < repeats; ++k)
-    illum::drawText(mask, text, static_cast<float>(pad + 1 + k), static_cast<float>(pad + ascent), size,
-                    glm::vec3(1.0f), 0);
+    illum::drawText(mask, text, static_cast<float>(pad + 1 + k), static_cast<float>(pad + ascent),
+                    size, glm::vec3(1.0f), 0);
   std::vector<GLubyte> rgba(static_cast<std::size_t>(w) * h * 4);
   auto put = [](GLubyte* p, float r, float g, float b, float a) {
     p[0] = static_cast<GLubyte>(std::lround(255.0f * clamp01(r)));
@@ -72,7 +60,8 @@ void drawString(const std::string& text, int x, int y, G3Xcolor col, char pos, i
         put(p, col.r, col.g, col.b, a);
         continue;
       }
-      const bool border = i < box->border || j < box->border || i >= w - box->border || j >= h - box->border;
+      const bool border =
+          i < box->border || j < box->border || i >= w - box->border || j >= h - box->border;
       const G3Xcolor& bg = border ? col : box->background;
       // The text over an opaque background: the box hides what is behind it.
       put(p, bg.r + a * (col.r - bg.r), bg.g + a * (col.g - bg.g), bg.b + a * (col.b - bg.b), 1.0f);
@@ -113,7 +102,8 @@ int repeatsOf(char style) { return style == 'B' ? 3 : style == 'b' ? 2 : 1; }
 
 namespace illum::g3x {
 
-void drawOverlayText(int x, int y, const G3Xcolor& col, int sizePx, bool bold, const std::string& text) {
+void drawOverlayText(int x, int y, const G3Xcolor& col, int sizePx, bool bold,
+                     const std::string& text) {
   drawString(text, x, y, col, 'l', sizePx, bold ? 2 : 1, nullptr);
 }
 
@@ -121,7 +111,7 @@ void drawOverlayText(int x, int y, const G3Xcolor& col, int sizePx, bool bold, c
 
 extern "C" {
 
-void g3x_SelectFont(int size) { gFontSize = size > 4 ? size : 12; }
+void g3x_SelectFont(int size) { illum::g3x::state().fontSize = size > 4 ? size : 12; }
 
 void g3x_Print(int x, int y, G3Xcolor col, char pos, const char* format, ...) {
   if (!format) return;
@@ -129,7 +119,7 @@ void g3x_Print(int x, int y, G3Xcolor col, char pos, const char* format, ...) {
   va_start(args, format);
   const std::string text = vformat(format, args);
   va_end(args);
-  drawString(text, x, y, col, pos, gFontSize, 1, nullptr);
+  drawString(text, x, y, col, pos, illum::g3x::state().fontSize, 1, nullptr);
 }
 
 void g3x_Write(const char* msg, int x, int y, G3Xcolor col) {
@@ -137,14 +127,24 @@ void g3x_Write(const char* msg, int x, int y, G3Xcolor col) {
 }
 
 void g3x_SetFontAttributes(char size, char style, char pos) {
-  if (pos == 'l' || pos == 'c' || pos == 'r') gAttr.pos = pos;
-  if (style == 'n' || style == 'b' || style == 'B') gAttr.style = style;
+  illum::g3x::TextAttributes& a = illum::g3x::state().text;
+  if (pos == 'l' || pos == 'c' || pos == 'r') a.pos = pos;
+  if (style == 'n' || style == 'b' || style == 'B') a.style = style;
   switch (size) {
-    case 's': gAttr.size = 10, gAttr.vOffset = 3; break;
-    case 'm': gAttr.size = 12, gAttr.vOffset = 4; break;
-    case 'l': gAttr.size = 18, gAttr.vOffset = 6; break;
-    case 'L': gAttr.size = 24, gAttr.vOffset = 8; break;
-    default: break;  // 0 (or anything else) keeps the current size, as libg3x
+    case 's':
+      a.size = 10, a.vOffset = 3;
+      break;
+    case 'm':
+      a.size = 12, a.vOffset = 4;
+      break;
+    case 'l':
+      a.size = 18, a.vOffset = 6;
+      break;
+    case 'L':
+      a.size = 24, a.vOffset = 8;
+      break;
+    default:
+      break;  // 0 (or anything else) keeps the current size, as libg3x
   }
 }
 
@@ -154,7 +154,8 @@ void g3x_StaticPrint(int x, int y, G3Xcolor col, const char* format, ...) {
   va_start(args, format);
   const std::string text = vformat(format, args);
   va_end(args);
-  drawString(text, x, y - gAttr.vOffset, col, gAttr.pos, gAttr.size, repeatsOf(gAttr.style), nullptr);
+  const illum::g3x::TextAttributes& a = illum::g3x::state().text;
+  drawString(text, x, y - a.vOffset, col, a.pos, a.size, repeatsOf(a.style), nullptr);
 }
 
 void g3x_StaticTextBox(int x, int y, int margin, G3Xcolor txtcol, G3Xcolor bkgcol, int borderw,
@@ -168,7 +169,8 @@ void g3x_StaticTextBox(int x, int y, int margin, G3Xcolor txtcol, G3Xcolor bkgco
   box.margin = std::max(0, margin);
   box.border = std::max(0, borderw);
   box.background = bkgcol;
-  drawString(text, x, y - gAttr.vOffset, txtcol, gAttr.pos, gAttr.size, repeatsOf(gAttr.style), &box);
+  const illum::g3x::TextAttributes& a = illum::g3x::state().text;
+  drawString(text, x, y - a.vOffset, txtcol, a.pos, a.size, repeatsOf(a.style), &box);
 }
 
 }  // extern "C"

@@ -16,25 +16,30 @@ std::string gLastError;
 void onGlfwError(int, const char* description) { gLastError = description ? description : ""; }
 }  // namespace
 
-Window::Window(const std::string& title, int width, int height) {
+Window::Window(const std::string& title, int width, int height, Profile profile,
+               const std::string& headless) {
   glfwSetErrorCallback(onGlfwError);
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland))
-    throw GlError("no display (DISPLAY is not set); for pictures without a window use "
-                  "`illum render --renderer gl`");
+    throw GlError("no display (DISPLAY is not set); " + headless);
   if (!glfwInit())
-    throw GlError("cannot open the display \"" + std::string(display ? display : "") + "\": " +
-                  gLastError + "; for pictures without a window use `illum render --renderer gl`");
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 0);
+    throw GlError("cannot open the display \"" + std::string(display ? display : "") +
+                  "\": " + gLastError + "; " + headless);
+  glfwDefaultWindowHints();  // Compatibility: GLFW's default context, where OpenGL 1.x works
+  if (profile == Profile::Core) {
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 0);
+  }
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     glfwTerminate();
-    throw GlError("cannot create an OpenGL 3.3 core window: " + gLastError);
+    throw GlError(std::string("cannot create an OpenGL ") +
+                  (profile == Profile::Core ? "3.3 core" : "compatibility") +
+                  " window: " + gLastError);
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
@@ -56,7 +61,8 @@ bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 
 void Window::swapBuffers() { glfwSwapBuffers(window_); }
 
-void Window::showTopLeft(const Framebuffer& fb, int height, glm::vec3 clear, int& fbWidth, int& fbHeight) {
+void Window::showTopLeft(const Framebuffer& fb, int height, glm::vec3 clear, int& fbWidth,
+                         int& fbHeight) {
   glfwGetFramebufferSize(window_, &fbWidth, &fbHeight);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fbWidth, fbHeight);

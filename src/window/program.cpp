@@ -3,22 +3,21 @@
 
 #include "illum/window/program.h"
 
-#include <epoxy/gl.h>
-// GLFW after epoxy.
-#include <GLFW/glfw3.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "illum/error.h"
 #include "illum/gl/context.h"
-#include "illum/window/window.h"
 #include "illum/interaction.h"
-#include "illum/primitives.h"
-#include "illum/transform.h"
 #include "illum/io/image_file.h"
 #include "illum/io/snapshot.h"
+#include "illum/primitives.h"
+#include "illum/transform.h"
+#include "illum/window/actions.h"
+#include "illum/window/headless_run.h"
+#include "illum/window/loop.h"
+#include "illum/window/window.h"
 
 namespace illum {
 
@@ -47,19 +46,30 @@ enum PrimitiveKind { kCube, kCylinder, kCone, kTorus, kPlane, kUserMesh };
 void Draw::drawCached(int kind, float a, float b, const Mesh* source) {
   const std::size_t size = source ? source->triangles.size() : 0;
   for (const Cached& c : cache_)
-    if (c.kind == kind && c.a == a && c.b == b && c.resolution == resolution_ && c.source == source &&
-        c.size == size) {
+    if (c.kind == kind && c.a == a && c.b == b && c.resolution == resolution_ &&
+        c.source == source && c.size == size) {
       renderer_->drawMesh(c.handle, material_, current_);
       return;
     }
   Mesh m;
   switch (kind) {
-    case kCube: m = makeCube(a, std::max(1, resolution_ / 32)); break;
-    case kCylinder: m = makeCylinder(a, b, resolution_); break;
-    case kCone: m = makeCone(a, b, resolution_); break;
-    case kTorus: m = makeTorus(a, b, resolution_); break;
-    case kPlane: m = makePlane(a, 1); break;
-    default: break;
+    case kCube:
+      m = makeCube(a, std::max(1, resolution_ / 32));
+      break;
+    case kCylinder:
+      m = makeCylinder(a, b, resolution_);
+      break;
+    case kCone:
+      m = makeCone(a, b, resolution_);
+      break;
+    case kTorus:
+      m = makeTorus(a, b, resolution_);
+      break;
+    case kPlane:
+      m = makePlane(a, 1);
+      break;
+    default:
+      break;
   }
   const gl::Renderer::MeshHandle h = renderer_->uploadMesh(source ? *source : m);
   cache_.push_back(Cached{kind, a, b, resolution_, source, size, h});
@@ -73,7 +83,9 @@ void Draw::torus(float major, float minor) { drawCached(kTorus, major, minor, nu
 void Draw::plane(float size) { drawCached(kPlane, size, 0.0f, nullptr); }
 void Draw::mesh(const Mesh& m) { drawCached(kUserMesh, 0.0f, 0.0f, &m); }
 
-static glm::vec3 apply(const glm::mat4& M, glm::vec3 p) { return glm::vec3(M * glm::vec4(p, 1.0f)); }
+static glm::vec3 apply(const glm::mat4& M, glm::vec3 p) {
+  return glm::vec3(M * glm::vec4(p, 1.0f));
+}
 
 void Draw::line(glm::vec3 a, glm::vec3 b, glm::vec3 color) {
   addLine(overlay_, apply(current_, a), apply(current_, b), color);
@@ -121,15 +133,17 @@ int Program::fail(const char* what) {
 
 int Program::run() {
   if (width_ <= 0 || height_ <= 0) {
-    std::fprintf(stderr, "illum: %s: the window size must be positive, got %dx%d\n", name_.c_str(), width_, height_);
+    std::fprintf(stderr, "illum: %s: the window size must be positive, got %dx%d\n", name_.c_str(),
+                 width_, height_);
     return 1;
   }
   const char* snap = std::getenv("ILLUM_SNAPSHOT");
   if (snap && *snap) {
-    const char* f = std::getenv("ILLUM_FRAMES");
-    const int frames = f && *f ? std::atoi(f) : 1;
-    if (frames <= 0) {
-      std::fprintf(stderr, "illum: ILLUM_FRAMES must be a positive integer, got \"%s\"\n", f);
+    int frames = 1;
+    try {
+      frames = window::headlessFrames("ILLUM_FRAMES", 1, 1);  // default 1
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "illum: %s\n", e.what());
       return 1;
     }
     return runHeadless(snap, frames);
@@ -139,20 +153,27 @@ int Program::run() {
 
 int Program::runHeadless(const std::string& out, int frames) {
   try {
-    auto context = gl::createHeadlessContext();
-    if (frames > 1) gl::keepFrameMemory();
-    renderer_ = std::make_unique<gl::Renderer>();
-    gl::Framebuffer fb(width_, height_);
-    fb.bind();
-    if (init_) init_();
-    for (int i = 0; i < frames; ++i) {  // N times anim + draw
+    window::HeadlessRun run;
+    run.width = width_;
+    run.height = height_;
+    run.frames = frames;
+    run.snapshot = out;
+    run.start = [&] {
+      if (frames > 1) gl::keepFrameMemory();
+      renderer_ = std::make_unique<gl::Renderer>();
+      if (init_) init_();
+    };
+    run.frame = [&](int) {  // N times anim + draw
       if (anim_) anim_();
-      fb.bind();
       frame();
-    }
-    writePng(to8bit(fb.read()), out);
-    if (exit_) exit_();
-    return finish(0);
+      return true;
+    };
+    run.finish = [&] {
+      if (exit_) exit_();
+      finish(0);  // the GPU objects go while the context exists
+    };
+    window::runHeadless(run);
+    return 0;
   } catch (const gl::GlError& e) {
     return fail(e.what());
   } catch (const InputError& e) {
@@ -160,40 +181,134 @@ int Program::runHeadless(const std::string& out, int frames) {
   }
 }
 
-namespace {
+// The program in a window: the table's keys and mouse (illum/window/actions.h, column
+// kProgram) on the program's camera and first light, driven by the window loop.
+class ProgramWindow : public window::Frontend {
+ public:
+  ProgramWindow(Program& p, gl::Framebuffer& fb)
+      : p_(p), fb_(fb), orbit_(Orbit::of(p.frame_.camera)) {}
+  /// Reads the camera's orbit again (after init moved the camera).
+  void readCamera() { orbit_ = Orbit::of(p_.frame_.camera); }
 
-// Window-mode state reached from the GLFW callbacks.
-struct WindowState {
-  Program* program;
-  Scene* frame;
-  gl::DrawOptions* options;
-  Orbit orbit;
-  bool left = false, middle = false, lightMode = false, animate = false, axes = false;
-  bool png = false, jpg = false, fullscreen = false;
-  double lastX = 0, lastY = 0;
-  bool pointerKnown = false;  // lastX/lastY come from a motion event
-  int height = 0;
-};
+  unsigned frontEnd() const override { return window::kProgram; }
 
-WindowState* stateOf(GLFWwindow* w) { return static_cast<WindowState*>(glfwGetWindowUserPointer(w)); }
-
-void printHelp(const WindowState& s) {
-  const Camera& c = s.frame->camera;
-  std::printf(
-      "keys: ESC/Ctrl+q quit, ? help, Ctrl+f full screen, Ctrl+r axes, Ctrl+w background,\n"
-      "      Ctrl+p/Ctrl+j PNG/JPEG snapshot, x/X y/Y z/Z move the light, SPACE animation,\n"
-      "      TAB wireframe; mouse: left drag orbit, wheel zoom, middle drag pan,\n"
-      "      right click: the mouse moves the camera / the light\n"
-      "camera (%.3f, %.3f, %.3f) theta %.3f phi %.3f dist %.3f\n",
-      c.position.x, c.position.y, c.position.z, s.orbit.theta, s.orbit.phi, s.orbit.dist);
-  for (std::size_t i = 0; i < s.frame->lights.size(); ++i) {
-    const glm::vec3 p = s.frame->lights[i].position;
-    std::printf("light %zu (%.3f, %.3f, %.3f)\n", i, p.x, p.y, p.z);
+  void onAction(window::Action a, const window::Event& e) override {
+    using window::Action;
+    Scene& f = p_.frame_;
+    PointLight* light = f.lights.empty() ? nullptr : &f.lights[0];
+    switch (a) {
+      case Action::Help:
+        printHelp();
+        break;
+      case Action::Axes:
+        axes_ = !axes_;
+        break;
+      case Action::Background:
+        f.background = window::toggledBackground(f.background);
+        break;
+      case Action::SnapshotPng:
+        snapshot_ = "png";
+        break;
+      case Action::SnapshotJpg:
+        snapshot_ = "jpg";
+        break;
+      case Action::LightXMinus:
+        moveLight(glm::vec3(-kLightKeyStep, 0, 0));
+        break;
+      case Action::LightXPlus:
+        moveLight(glm::vec3(kLightKeyStep, 0, 0));
+        break;
+      case Action::LightYMinus:
+        moveLight(glm::vec3(0, -kLightKeyStep, 0));
+        break;
+      case Action::LightYPlus:
+        moveLight(glm::vec3(0, kLightKeyStep, 0));
+        break;
+      case Action::LightZMinus:
+        moveLight(glm::vec3(0, 0, -kLightKeyStep));
+        break;
+      case Action::LightZPlus:
+        moveLight(glm::vec3(0, 0, kLightKeyStep));
+        break;
+      case Action::Animate:
+        animate_ = !animate_;
+        break;
+      case Action::Wireframe:
+        p_.options_.wireframe = !p_.options_.wireframe;
+        break;
+      case Action::MouseMode:
+        lightMode_ = !lightMode_;
+        break;
+      case Action::Orbit:
+        if (lightMode_ && light) {
+          orbitLight(*light, e.dx, e.dy);
+        } else {
+          orbit_.drag(e.dx, e.dy);
+          orbit_.apply(f.camera);
+        }
+        break;
+      case Action::Pan:
+        panCamera(f.camera, e.dx, e.dy, p_.height_);
+        break;
+      case Action::Zoom:
+        if (lightMode_ && light) {
+          wheelLight(*light, e.steps);
+        } else {
+          orbit_.wheel(e.steps);
+          orbit_.apply(f.camera);
+        }
+        break;
+      default:
+        break;
+    }
   }
-  std::fflush(stdout);
-}
 
-}  // namespace
+  bool frame(gl::Window& window) override {
+    if (animate_ && p_.anim_) p_.anim_();
+    fb_.bind();
+    p_.frame();
+    if (axes_) {
+      OverlayGeometry axes;
+      addAxes(axes, p_.frame_.camera.target, 1.0f);
+      p_.renderer_->drawOverlay(p_.frame_, axes, p_.options_);
+    }
+    if (!snapshot_.empty()) {
+      try {
+        const std::string file = saveSnapshot(to8bit(fb_.read()), p_.name_, snapshot_);
+        std::fprintf(stderr, "%s: wrote %s\n", p_.name_.c_str(), file.c_str());
+      } catch (const InputError& e) {
+        std::fprintf(stderr, "illum: %s\n", e.what());
+      }
+      snapshot_.clear();
+    }
+    int fbW = 0, fbH = 0;
+    window.showTopLeft(fb_, p_.height_, glm::vec3(0.0f), fbW, fbH);
+    return true;
+  }
+
+ private:
+  void moveLight(glm::vec3 d) {
+    if (!p_.frame_.lights.empty()) p_.frame_.lights[0].position += d;
+  }
+  // `?`: the keys (generated from the table), the camera and the lights, on stdout.
+  void printHelp() const {
+    const Camera& c = p_.frame_.camera;
+    std::printf("%scamera (%.3f, %.3f, %.3f) theta %.3f phi %.3f dist %.3f\n",
+                window::helpText(window::kProgram).c_str(), c.position.x, c.position.y,
+                c.position.z, orbit_.theta, orbit_.phi, orbit_.dist);
+    for (std::size_t i = 0; i < p_.frame_.lights.size(); ++i) {
+      const glm::vec3 q = p_.frame_.lights[i].position;
+      std::printf("light %zu (%.3f, %.3f, %.3f)\n", i, q.x, q.y, q.z);
+    }
+    std::fflush(stdout);
+  }
+
+  Program& p_;
+  gl::Framebuffer& fb_;
+  Orbit orbit_;
+  bool lightMode_ = false, animate_ = false, axes_ = false;
+  std::string snapshot_;  // "png" or "jpg": asked by a key, written after the next frame
+};
 
 int Program::runWindow() {
   try {
@@ -201,101 +316,12 @@ int Program::runWindow() {
     gl::keepFrameMemory();
     renderer_ = std::make_unique<gl::Renderer>();
     gl::Framebuffer fb(width_, height_);
-    WindowState s{this, &frame_, &options_, Orbit::of(frame_.camera)};
-    s.height = height_;
-    glfwSetWindowUserPointer(window.handle(), &s);
-    glfwSetKeyCallback(window.handle(), [](GLFWwindow* w, int key, int, int action, int mods) {
-      WindowState& s = *stateOf(w);
-      if (action != GLFW_PRESS) return;
-      const bool ctrl = mods & GLFW_MOD_CONTROL;
-      if (key == GLFW_KEY_ESCAPE || (ctrl && key == GLFW_KEY_Q)) glfwSetWindowShouldClose(w, GLFW_TRUE);
-      else if (ctrl && key == GLFW_KEY_F) s.fullscreen = true;
-      else if (ctrl && key == GLFW_KEY_R) s.axes = !s.axes;
-      else if (ctrl && key == GLFW_KEY_W) {
-        const glm::vec3 b = s.frame->background;
-        s.frame->background = glm::vec3((b.r + b.g + b.b) / 3.0f < 0.5f ? 1.0f : 0.0f);
-      } else if (ctrl && key == GLFW_KEY_P) s.png = true;
-      else if (ctrl && key == GLFW_KEY_J) s.jpg = true;
-      else if (key == GLFW_KEY_TAB) s.options->wireframe = !s.options->wireframe;
-      else if (key == GLFW_KEY_SPACE) s.animate = !s.animate;
-    });
-    glfwSetCharCallback(window.handle(), [](GLFWwindow* w, unsigned int c) {
-      WindowState& s = *stateOf(w);
-      glm::vec3 d(0.0f);
-      switch (c) {
-        case '?': printHelp(s); return;
-        case 'x': d.x = -kLightKeyStep; break;
-        case 'X': d.x = kLightKeyStep; break;
-        case 'y': d.y = -kLightKeyStep; break;
-        case 'Y': d.y = kLightKeyStep; break;
-        case 'z': d.z = -kLightKeyStep; break;
-        case 'Z': d.z = kLightKeyStep; break;
-        default: return;
-      }
-      if (!s.frame->lights.empty()) s.frame->lights[0].position += d;
-    });
-    glfwSetMouseButtonCallback(window.handle(), [](GLFWwindow* w, int button, int action, int) {
-      WindowState& s = *stateOf(w);
-      // The drag starts where the motion events left the pointer (lastX/lastY, kept by the
-      // cursor callback); querying the pointer here would skip moves a loaded machine has
-      // not handled yet.
-      if (!s.pointerKnown) glfwGetCursorPos(w, &s.lastX, &s.lastY);
-      if (button == GLFW_MOUSE_BUTTON_LEFT) s.left = action == GLFW_PRESS;
-      if (button == GLFW_MOUSE_BUTTON_MIDDLE) s.middle = action == GLFW_PRESS;
-      if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS) s.lightMode = !s.lightMode;
-    });
-    glfwSetCursorPosCallback(window.handle(), [](GLFWwindow* w, double x, double y) {
-      WindowState& s = *stateOf(w);
-      const float dx = static_cast<float>(x - s.lastX), dy = static_cast<float>(y - s.lastY);
-      s.lastX = x;
-      s.lastY = y;
-      s.pointerKnown = true;
-      if (s.left && s.lightMode && !s.frame->lights.empty()) {
-        orbitLight(s.frame->lights[0], dx, dy);
-      } else if (s.left) {
-        s.orbit.drag(dx, dy);
-        s.orbit.apply(s.frame->camera);
-      } else if (s.middle) {
-        panCamera(s.frame->camera, dx, dy, s.height);
-      }
-    });
-    glfwSetScrollCallback(window.handle(), [](GLFWwindow* w, double, double dy) {
-      WindowState& s = *stateOf(w);
-      if (s.lightMode && !s.frame->lights.empty()) {
-        wheelLight(s.frame->lights[0], dy);
-      } else {
-        s.orbit.wheel(dy);
-        s.orbit.apply(s.frame->camera);
-      }
-    });
-
+    ProgramWindow front(*this, fb);
+    window::Loop loop(window, front);
     fb.bind();
     if (init_) init_();
-    s.orbit = Orbit::of(frame_.camera);  // init may have moved the camera
-    while (!window.shouldClose()) {
-      glfwPollEvents();
-      if (s.animate && anim_) anim_();
-      if (s.fullscreen) window.toggleFullscreen(), s.fullscreen = false;
-      fb.bind();
-      frame();
-      if (s.axes) {
-        OverlayGeometry axes;
-        addAxes(axes, frame_.camera.target, 1.0f);
-        renderer_->drawOverlay(frame_, axes, options_);
-      }
-      if (s.png || s.jpg) {
-        try {
-          const std::string file = saveSnapshot(to8bit(fb.read()), name_, s.png ? "png" : "jpg");
-          std::fprintf(stderr, "%s: wrote %s\n", name_.c_str(), file.c_str());
-        } catch (const InputError& e) {
-          std::fprintf(stderr, "illum: %s\n", e.what());
-        }
-        s.png = s.jpg = false;
-      }
-      int fbW = 0, fbH = 0;
-      window.showTopLeft(fb, height_, glm::vec3(0.0f), fbW, fbH);
-      window.swapBuffers();
-    }
+    front.readCamera();  // init may have moved the camera
+    loop.run();
     if (exit_) exit_();
     return finish(0);
   } catch (const gl::GlError& e) {

@@ -22,3 +22,20 @@ start_xvfb() {
   for n in $(seq 600); do xdpyinfo -display :$disp >/dev/null 2>&1 && return 0; sleep 0.1; done
   echo "note: Xvfb :$disp did not answer within 60 s" >&2
 }
+
+# wait_window NAME [SECONDS]: waits (default 30 s) until a window whose name matches NAME is
+# mapped and visible on $DISPLAY, and prints its id; fails if none shows by then.
+wait_window() {
+  timeout "${2:-30}" xdotool search --sync --onlyvisible --name "$1" 2>/dev/null | head -1
+}
+
+# wait_for SECONDS COMMAND...: runs COMMAND every 0.1 s until it succeeds (0) or SECONDS pass (1).
+wait_for() {
+  local deadline=$((SECONDS + $1)); shift
+  until "$@"; do [ $SECONDS -lt $deadline ] || return 1; sleep 0.1; done
+}
+
+# wait_exit PID [SECONDS]: waits (default 10 s) for the process to end; 1 if it is still running.
+wait_exit() {
+  wait_for "${2:-10}" bash -c "! kill -0 $1 2>/dev/null"
+}

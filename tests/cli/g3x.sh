@@ -206,37 +206,40 @@ if command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then
   start_xvfb 131 170 1024x768x24
   DISPLAY=:$disp ./interactive >state.txt 2>win.log &
   prog=$!
-  wid=""
-  for i in $(seq 300); do wid=$(DISPLAY=:$disp xdotool search --name "^interactive$" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
+  # Input once the window is mapped and shown: the X server queues the events in order and
+  # the program handles them in that order whenever it polls.
+  wid=$(DISPLAY=:$disp wait_window "^interactive$")
   if [ -z "$wid" ]; then echo "FAIL: the g3x window did not appear"; cat win.log; fail=1; kill $prog 2>/dev/null; else
-    sleep 0.5
     export DISPLAY=:$disp
-    xdotool mousemove --window $wid 200 150; sleep 0.2
-    xdotool mousedown 1; sleep 0.1
-    for k in 1 2 3 4; do xdotool mousemove --window $wid $((200 + 10*k)) $((150 - 10*k)); sleep 0.05; done
-    xdotool mouseup 1; sleep 0.2                       # drag (+40, −40): θ −0.2, φ −0.2
-    xdotool click 5; sleep 0.1                         # wheel down: dist ÷ 1.05
-    xdotool key X; xdotool key X; xdotool key z; sleep 0.1   # light +0.25 x, −0.125 z
-    xdotool key n; xdotool key n; xdotool key n; sleep 0.1   # the key action, 3 times
-    xdotool key ctrl+w; xdotool key ctrl+p; sleep 0.5
+    xdotool mousemove --window $wid 200 150
+    xdotool mousedown 1
+    for k in 1 2 3 4; do xdotool mousemove --window $wid $((200 + 10*k)) $((150 - 10*k)); done
+    xdotool mouseup 1                                  # drag (+40, −40): θ −0.2, φ −0.2
+    xdotool click 5                                    # wheel down: dist ÷ 1.05
+    xdotool key X; xdotool key X; xdotool key z        # light +0.25 x, −0.125 z
+    xdotool key n; xdotool key n; xdotool key n        # the key action, 3 times
+    xdotool key ctrl+w; xdotool key ctrl+p
+    # The snapshot is written in the frame after the key: the events before it were handled.
+    wait_for 30 compgen -G "interactive-*.png" >/dev/null || { echo "FAIL: no snapshot after ctrl+p"; fail=1; }
     xdotool key question                               # the ? panel over the drawing area
-    # Captured once it shows (a loaded machine, or the sanitizer build, redraws late), 10 s at most.
-    for i in $(seq 20); do
-      sleep 0.5
-      import -window $wid help.png 2>/dev/null || { echo "no screenshot (imagemagick's import)"; break; }
+    # Captured once it shows (a loaded machine, or the sanitizer build, redraws late), 30 s at most.
+    help_shown() {
+      import -window $wid help.png 2>/dev/null || { echo "no screenshot (imagemagick's import)"; return 0; }
       convert help.png -depth 8 help.ppm 2>/dev/null && PYTHONPATH="$src/tests/cli" python3 -c \
-        "import sys; from png import read_ppm, pixel; sys.exit(pixel(read_ppm('help.ppm'), 30, 285) == (255, 255, 255))" && break
-    done
-    xdotool key question; sleep 0.2
+        "import sys; from png import read_ppm, pixel; sys.exit(pixel(read_ppm('help.ppm'), 30, 285) == (255, 255, 255))"
+    }
+    wait_for 30 help_shown
+    xdotool key question
     # The controls' strip at the right of the 400x300 drawing area: the "level" scrollbar
     # (clicked near its right end) and the "flag" switch.
+    # (Dear ImGui sees a click over the frames that follow it, and ESC would end the loop
+    # first: these pauses pace the widgets' frames; they do not wait for the window.)
     xdotool mousemove --window $wid 560 36 click 1; sleep 0.3
     xdotool mousemove --window $wid 417 59 click 1; sleep 0.3
     xdotool mousemove --window $wid 486 82 click 1; sleep 0.3   # the middle of "curve" (mf = 2)
-    xdotool mousemove --window $wid 200 150; sleep 0.2
+    xdotool mousemove --window $wid 200 150
     xdotool key Escape
-    for i in $(seq 50); do kill -0 $prog 2>/dev/null || break; sleep 0.1; done
-    kill -0 $prog 2>/dev/null && { echo "FAIL: ESC did not quit"; kill $prog; fail=1; }
+    wait_exit $prog || { echo "FAIL: ESC did not quit"; kill $prog; fail=1; }
     wait $prog
     unset DISPLAY
     python3 - state.txt <<'PY' || fail=1

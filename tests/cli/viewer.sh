@@ -39,21 +39,22 @@ PY
 # 2. Scripted input.
 "$illum" view "$scene" --width 400 --height 300 --print-state >state.json 2>view.log &
 viewer=$!
-wid=""
-for i in $(seq 300); do wid=$(xdotool search --name "illum view" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
-[ -n "$wid" ] || { echo "FAIL: viewer window did not appear"; cat view.log; exit 1; }
-sleep 1
-xdotool mousemove --window $wid 200 150; sleep 0.2
-xdotool mousedown 1; sleep 0.1
-for k in 1 2 3 4 5; do xdotool mousemove --window $wid $((200 + 20*k)) $((150 + 10*k)); sleep 0.05; done
-xdotool mouseup 1; sleep 0.2                      # drag (+100, +50): θ −0.5, φ +0.25
-xdotool click 4; sleep 0.1                        # wheel up: dist × 1.05
-xdotool key x; xdotool key x; xdotool key shift+y; xdotool key shift+z; sleep 0.1  # light −0.25 x, +0.125 y, +0.125 z
-xdotool key Tab; xdotool key ctrl+r; xdotool key ctrl+w; xdotool key question; sleep 0.1
-xdotool key ctrl+p; sleep 0.5                     # PNG snapshot named like libg3x's
+# Input once the window is mapped: the X server queues the events in order, and the viewer
+# handles them in that order whenever it polls (no pause is needed between them).
+wid=$(wait_window "illum view")
+[ -n "$wid" ] || { echo "FAIL: viewer window did not appear"; cat view.log; kill $viewer; exit 1; }
+xdotool mousemove --window $wid 200 150
+xdotool mousedown 1
+for k in 1 2 3 4 5; do xdotool mousemove --window $wid $((200 + 20*k)) $((150 + 10*k)); done
+xdotool mouseup 1                                 # drag (+100, +50): θ −0.5, φ +0.25
+xdotool click 4                                   # wheel up: dist × 1.05
+xdotool key x; xdotool key x; xdotool key shift+y; xdotool key shift+z  # light −0.25 x, +0.125 y, +0.125 z
+xdotool key Tab; xdotool key ctrl+r; xdotool key ctrl+w; xdotool key question
+xdotool key ctrl+p                                # PNG snapshot named like libg3x's
+# Written after the frame that follows the key: the events before it were handled too.
+wait_for 30 compgen -G "primitives-*.00.png" >/dev/null || { echo "FAIL: no snapshot after ctrl+p"; fail=1; }
 xdotool key ctrl+q
-for i in $(seq 50); do kill -0 $viewer 2>/dev/null || break; sleep 0.1; done
-kill -0 $viewer 2>/dev/null && { echo "FAIL: ctrl+q did not quit"; kill $viewer; fail=1; }
+wait_exit $viewer || { echo "FAIL: ctrl+q did not quit"; kill $viewer; fail=1; }
 wait $viewer; rc=$?
 [ $rc = 0 ] || { echo "FAIL: viewer exit code $rc"; cat view.log; fail=1; }
 python3 - state.json "$scene" <<'PY' || fail=1
@@ -82,19 +83,20 @@ cat > live.json <<'JSON'
 JSON
 "$illum" view live.json --width 200 --height 150 --print-state >live-state.json 2>live.log &
 viewer=$!
-for i in $(seq 300); do wid=$(xdotool search --name "illum view - live" 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
-sleep 1
-# Saved half-written: the viewer says why and keeps the last good scene.
+wid=$(wait_window "illum view - live")
+[ -n "$wid" ] || { echo "FAIL: the live viewer's window did not appear"; cat live.log; fail=1; }
+# Saved half-written: the viewer says why and keeps the last good scene (it looks at the file
+# twice a second; the line it writes is the condition waited on, 30 s at most).
 printf '{"lights": [{"position": [9, 9' > live.json
-sleep 2
-grep -q "reload failed, the last good scene stays: live.json:1:" live.log \
+wait_for 30 grep -q "reload failed, the last good scene stays: live.json:1:" live.log \
   && echo "ok: a half-written scene file is refused with its place, the last good scene stays" \
   || { echo "FAIL: no reload error for a half-written file"; cat live.log; fail=1; }
 cat > live.json <<'JSON'
 {"lights": [{"position": [1, 2, 3]}], "objects": [{"shape": "sphere"}]}
 JSON
-sleep 3  # the viewer looks at the file twice a second
-xdotool mousemove --window "$wid" 50 50; sleep 0.2; xdotool key ctrl+q; sleep 0.5; kill $viewer 2>/dev/null
+wait_for 30 grep -q "illum view: reloaded live.json" live.log || { echo "FAIL: no reload line"; cat live.log; fail=1; }
+xdotool mousemove --window "$wid" 50 50; xdotool key ctrl+q
+wait_exit $viewer || { echo "FAIL: ctrl+q did not quit the live viewer"; kill $viewer 2>/dev/null; fail=1; }
 wait $viewer
 python3 -c "import json,sys; s=json.load(open('live-state.json')); sys.exit(0 if s['lights']==[[1.0,2.0,3.0]] else 1)" \
   && echo "ok: the scene reloads when its file changes" || { echo "FAIL: reload"; cat live-state.json; fail=1; }

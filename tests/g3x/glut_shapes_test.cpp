@@ -12,11 +12,13 @@
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -656,11 +658,18 @@ TEST(GlutState, GetAnswersFromTheDrawingArea) {
   EXPECT_EQ(glutGet(GLUT_SCREEN_WIDTH), 64);
   EXPECT_EQ(glutGet(GLUT_SCREEN_HEIGHT), 48);
   EXPECT_EQ(glutGet(GLUT_WINDOW_WIDTH + 100), 0);
+  // GLUT_ELAPSED_TIME counts the steady clock's milliseconds since glutInit: it advances, and
+  // never faster than the clock. Waited on as a condition (no fixed delay), 10 s at most.
+  const auto before = std::chrono::steady_clock::now();
   const int t0 = glutGet(GLUT_ELAPSED_TIME);
-  usleep(20000);
-  const int t1 = glutGet(GLUT_ELAPSED_TIME);
+  int t1 = t0;
+  while (t1 - t0 < 15 && std::chrono::steady_clock::now() - before < std::chrono::seconds(10))
+    t1 = glutGet(GLUT_ELAPSED_TIME);
+  const double realMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
   EXPECT_GE(t0, 0);
   EXPECT_GE(t1 - t0, 15);
+  EXPECT_LE(t1 - t0, realMs + 1.0);
   EXPECT_EQ(glutGetWindow(), 1);
   EXPECT_EQ(glutGetModifiers(), 0);
   EXPECT_EQ(GLUT_KEY_F1, 1);

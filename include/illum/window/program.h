@@ -27,7 +27,8 @@ class Draw {
  public:
   /// Sets the material of what follows (as g3x_Material).
   void material(const Material& m) { material_ = m; }
-  void material(glm::vec3 color, float ambi, float diff, float spec, float shine, float alpha = 0.0f) {
+  void material(glm::vec3 color, float ambi, float diff, float spec, float shine,
+                float alpha = 0.0f) {
     material_ = Material(color, ambi, diff, spec, shine, alpha);
   }
   /// Transform stack (as glPushMatrix / glTranslate / glRotate / glScale).
@@ -106,6 +107,7 @@ class Program {
   int run();
 
  private:
+  friend class ProgramWindow;  // its window front end (src/window/program.cpp)
   int runWindow();
   int runHeadless(const std::string& out, int frames);
   int finish(int rc);

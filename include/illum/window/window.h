@@ -18,9 +18,13 @@ class Framebuffer;
 /// A window and its current OpenGL 3.3 core context.
 class Window : public Context {
  public:
-  /// Opens a width x height window (client area). Throws GlError in one line when there is
-  /// no display or no suitable OpenGL, suggesting `illum render` for headless pictures.
-  Window(const std::string& title, int width, int height);
+  /// Opens a width x height window (client area) with an OpenGL 3.3 core context, or with
+  /// GLFW's default context for Profile::Compatibility (OpenGL 1.x calls work: the libg3x
+  /// layer). Throws GlError in one line when there is no display or no suitable OpenGL,
+  /// ending with `headless`: how to make pictures without a window.
+  Window(const std::string& title, int width, int height, Profile profile = Profile::Core,
+         const std::string& headless =
+             "for pictures without a window use `illum render --renderer gl`");
   ~Window() override;
   void makeCurrent() override;
   std::string description() const override;
