@@ -17,7 +17,6 @@ add_custom_command(
 add_library(illum_gl STATIC
   context_egl.cpp     # headless OpenGL through EGL (surfaceless Mesa or a GPU)
   frame_memory.cpp    # the allocator setting for big frames (the applications' choice)
-  framebuffer8.cpp    # the 8-bit drawing area of legacy (libg3x) drawing, 8-bit readback
   framebuffer.cpp     # offscreen framebuffers, read back or copied into a window
   framebuffer8.cpp    # the 8-bit drawing area of legacy (libg3x) drawing, 8-bit readback
   gpu_mesh.cpp        # meshes in GPU buffers, drawn whole or CPU-culled range by range
