@@ -11,6 +11,7 @@
 #include <string>
 
 #include "illum/error.h"
+#include "illum/intersect.h"
 #include "illum/log.h"
 #include "illum/transform.h"
 
@@ -24,27 +25,6 @@ void embreeError(void*, RTCError code, const char* str) {
   // Embree reports through this callback (C code: no exception may cross it); the error
   // is checked with rtcGetDeviceError after the build.
   logMessage(LogLevel::Error, "embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : ""));
-}
-
-// Ray/unit-sphere intersection in object space, in double precision. Returns the nearest
-// root in (tnear, tfar], or a negative value if none. The ray is o + t d with d not unit.
-double unitSphereHit(const glm::dvec3& o, const glm::dvec3& d, double tnear, double tfar) {
-  const double a = glm::dot(d, d);
-  const double b = glm::dot(o, d);
-  // Discriminant as |d|²(1 - |o⊥|²) with o⊥ the part of o across d: far less cancellation
-  // than b² - a(|o|² - 1) when the sphere is small and far away.
-  const glm::dvec3 perp = o - (b / a) * d;
-  const double disc = a * (1.0 - glm::dot(perp, perp));
-  if (disc < 0.0) return -1.0;
-  const double s = std::sqrt(disc);
-  // Stable roots: q = -(b + sign(b) s), t0 = q / a, t1 = c / q.
-  const double c = glm::dot(o, o) - 1.0;
-  const double q = -(b + (b >= 0.0 ? s : -s));
-  double t0 = q / a, t1 = q != 0.0 ? c / q : t0;
-  if (t0 > t1) std::swap(t0, t1);
-  if (t0 > tnear && t0 <= tfar) return t0;
-  if (t1 > tnear && t1 <= tfar) return t1;
-  return -1.0;
 }
 
 // The mesh in world space: positions by M, normals by its inverse transpose (as OpenGL's
