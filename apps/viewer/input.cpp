@@ -54,19 +54,22 @@ void probeAt(ViewState& s, double x, double y) {
   if (!hit) return;
   s.probe.point = *hit;
   s.selectedObject = static_cast<int>(hit->object);  // the material panel follows the probe
-  const Object& obj = s.scene.objects[hit->object];
-  const Material& m = obj.material;
-  const int model = static_cast<int>(s.draw.model.value_or(s.scene.model));
-  const glm::vec3 toEye = glm::normalize(s.scene.camera.position - hit->position);
-  const glm::vec3 v = glsl::illum_view_vector(model, toEye, -s.scene.camera.forward());
-  s.probe.ambient = glsl::illum_ambient(model, m.color, m.ambi, s.scene.ambient);
-  s.probe.diffuse = s.probe.specular = glm::vec3(0.0f);
-  for (const PointLight& L : s.scene.lights) {
-    const glm::vec3 w = glm::normalize(L.position - hit->position);
-    s.probe.ambient += glsl::illum_light_ambient(model, m.color, m.ambi, L.ambient);
-    s.probe.diffuse += glsl::illum_diffuse(hit->normal, w, m.color, m.diff, L.diffuse);
-    s.probe.specular += glsl::illum_specular(model, hit->normal, w, v, m.color, m.spec, m.shine, L.specular);
-  }
+  // The terms exactly as the renderers add them (guard and component mask included).
+  const PointTerms t =
+      pointTerms(probeContext(s), s.scene.objects[hit->object].material, hit->position, hit->normal,
+                 s.scene.camera.position, s.scene.lights);
+  s.probe.ambient = t.ambient;
+  s.probe.diffuse = t.diffuse;
+  s.probe.specular = t.specular;
+}
+
+ShadingContext probeContext(const ViewState& s) {
+  ShadingContext ctx;
+  ctx.model = s.draw.model.value_or(s.scene.model);
+  ctx.components = s.draw.components;
+  ctx.sceneAmbient = s.scene.ambient;
+  ctx.infiniteViewer = -s.scene.camera.forward();
+  return ctx;
 }
 
 void moveLight(ViewState& s, glm::vec3 delta) {

@@ -13,6 +13,8 @@ void panDrag(ViewState& s, float dx, float dy);
 void mouseWheel(ViewState& s, double steps);
 /// A left click without drag: probe the surface point under (x, y).
 void probeAt(ViewState& s, double x, double y);
+/// The shading context the view is drawn with (model, components, ambient, viewer).
+ShadingContext probeContext(const ViewState& s);
 /// Moves the selected light by `delta` along the world axes (x/X, y/Y, z/Z: ∓/± 0.125).
 void moveLight(ViewState& s, glm::vec3 delta);
 

@@ -18,15 +18,15 @@
 
 #include "illum/error.h"
 #include "illum/gl/renderer.h"
-#include "illum/window/actions.h"
-#include "illum/window/loop.h"
-#include "illum/window/window.h"
 #include "illum/interaction.h"
-#include "illum/scene_file.h"
-#include "illum/transform.h"
 #include "illum/io/image_file.h"
 #include "illum/io/scene_files.h"
 #include "illum/io/snapshot.h"
+#include "illum/scene_file.h"
+#include "illum/transform.h"
+#include "illum/window/actions.h"
+#include "illum/window/loop.h"
+#include "illum/window/window.h"
 #include "input.h"
 #include "panels.h"
 
@@ -125,14 +125,14 @@ void buildOverlay(const ViewState& s, gl::Overlay& ov) {
   if (s.probe.active && !s.scene.lights.empty()) {
     const PickedPoint& p = s.probe.point;
     const PointLight& L = s.scene.lights[static_cast<std::size_t>(s.selectedLight)];
-    const glm::vec3 w = glm::normalize(L.position - p.position);
-    const glm::vec3 wr = 2.0f * glm::dot(p.normal, w) * p.normal - w;
-    const glm::vec3 toEye = glm::normalize(s.scene.camera.position - p.position);
+    // The vectors as the model computes them (docs/model.md §1).
+    const LightTerms t = lightTerms(probeContext(s), s.scene.objects[p.object].material, p.position,
+                                    p.normal, s.scene.camera.position, L);
     const float k = 0.12f * s.dist;  // unit vectors, drawn at a size readable from the camera
-    addArrow(ov, p.position, k * p.normal, glm::vec3(0.2f, 1.0f, 0.2f));  // N
-    addArrow(ov, p.position, k * w, glm::vec3(1.0f, 1.0f, 0.2f));         // w
-    addArrow(ov, p.position, k * wr, glm::vec3(1.0f, 0.3f, 1.0f));        // w_r
-    addArrow(ov, p.position, k * toEye, glm::vec3(0.2f, 1.0f, 1.0f));     // −u
+    addArrow(ov, p.position, k * t.N, glm::vec3(0.2f, 1.0f, 0.2f));      // N
+    addArrow(ov, p.position, k * t.w, glm::vec3(1.0f, 1.0f, 0.2f));      // w
+    addArrow(ov, p.position, k * t.wr, glm::vec3(1.0f, 0.3f, 1.0f));     // w_r
+    addArrow(ov, p.position, k * t.toEye, glm::vec3(0.2f, 1.0f, 1.0f));  // −u
     addLine(ov, p.position, L.position, glm::vec3(0.6f, 0.6f, 0.2f));
   }
 }

@@ -2,11 +2,13 @@
 
 #include "illum/material.h"
 
+#include "illum/shading/shading.h"
+
 namespace illum {
 
 GlMaterial toGlMaterial(const Material& m) {
-  return GlMaterial{m.ambi * m.color, m.diff * m.color, m.spec * m.color, 128.0f * m.shine,
-                    m.alpha};
+  return GlMaterial{m.ambi * m.color, m.diff * m.color, m.spec * m.color,
+                    glsl::illum_gl_shininess(m.shine), m.alpha};
 }
 
 }  // namespace illum

@@ -13,10 +13,14 @@ namespace illum {
 
 const char* modelName(Model m) {
   switch (m) {
-    case Model::Course: return "course";
-    case Model::OpenGL: return "opengl";
-    case Model::Phong: return "phong";
-    case Model::BlinnPhong: return "blinn-phong";
+    case Model::Course:
+      return "course";
+    case Model::OpenGL:
+      return "opengl";
+    case Model::Phong:
+      return "phong";
+    case Model::BlinnPhong:
+      return "blinn-phong";
   }
   return "?";
 }
@@ -34,9 +38,12 @@ int parseComponents(const std::string& list) {
   std::stringstream ss(list);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    if (item == "ambient") mask |= Ambient;
-    else if (item == "diffuse") mask |= Diffuse;
-    else if (item == "specular") mask |= Specular;
+    if (item == "ambient")
+      mask |= Ambient;
+    else if (item == "diffuse")
+      mask |= Diffuse;
+    else if (item == "specular")
+      mask |= Specular;
     else
       throw InputError("unknown component \"" + item +
                        "\"; expected a comma-separated list of ambient, diffuse, specular");
@@ -48,38 +55,80 @@ int parseComponents(const std::string& list) {
 
 namespace {
 
+// The once-per-point ambient term (docs/model.md §2 ①, §3), if the mask keeps it.
+glm::vec3 pointAmbient(const ShadingContext& ctx, const Material& m) {
+  if (!(ctx.components & Ambient)) return glm::vec3(0.0f);
+  return glsl::illum_ambient(static_cast<int>(ctx.model), m.color, m.ambi, ctx.sceneAmbient);
+}
+
+// lightTerms with −u (toEye) and the model's view vector v, computed once per point.
+LightTerms termsAt(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
+                   glm::vec3 toEye, glm::vec3 v, const PointLight& L) {
+  LightTerms t;
+  t.N = N;
+  t.toEye = toEye;
+  t.v = v;
+  if (!glsl::illum_light_direction(P, L.position, t.w)) return t;
+  t.lit = true;
+  t.wr = glsl::illum_mirror(N, t.w);
+  // Each term is the light's contribution with only its bit of the mask (illumination.glsl).
+  auto term = [&](int bit) {
+    return glsl::illum_light_contribution(static_cast<int>(ctx.model), ctx.components & bit, N, t.w,
+                                          v, m.color, m.ambi, m.diff, m.spec, m.shine, L.ambient,
+                                          L.diffuse, L.specular);
+  };
+  t.ambient = term(Ambient);
+  t.diffuse = term(Diffuse);
+  t.specular = term(Specular);
+  return t;
+}
+
 // The shading loop of both shadePoint overloads; visibleAt(i) is light i's visible fraction.
 template <class Visibility>
 glm::vec3 shadeWith(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
                     glm::vec3 eye, const std::vector<PointLight>& lights, Visibility visibleAt) {
-  const int model = static_cast<int>(ctx.model);
-  const glm::vec3 v = glsl::illum_view_vector(model, glm::normalize(eye - P), ctx.infiniteViewer);
-  glm::vec3 c(0.0f);
-  if (ctx.components & Ambient) c += glsl::illum_ambient(model, m.color, m.ambi, ctx.sceneAmbient);
+  const glm::vec3 toEye = glm::normalize(eye - P);
+  const glm::vec3 v =
+      glsl::illum_view_vector(static_cast<int>(ctx.model), toEye, ctx.infiniteViewer);
+  glm::vec3 c = pointAmbient(ctx, m);
   for (std::size_t i = 0; i < lights.size(); ++i) {
-    const PointLight& L = lights[i];
-    const glm::vec3 toLight = L.position - P;
-    const float d = glm::length(toLight);
-    if (d <= 0.0f) continue;  // a light exactly on the surface lights nothing
-    const glm::vec3 w = toLight / d;
+    const LightTerms t = termsAt(ctx, m, P, N, toEye, v, lights[i]);
+    if (!t.lit) continue;
     const float vis = visibleAt(i);
-    auto terms = [&](int comps) {
-      return glsl::illum_light_contribution(model, comps, N, w, v, m.color, m.ambi, m.diff, m.spec,
-                                            m.shine, L.ambient, L.diffuse, L.specular);
-    };
     if (vis >= 1.0f) {
-      c += terms(ctx.components);
+      c += t.ambient + t.diffuse + t.specular;
     } else {
       // A (partly) hidden light keeps its own ambient term (opengl model); its diffuse and
-      // specular terms are scaled by the visible part (issue 4: shadows).
-      c += terms(ctx.components & Ambient);
-      if (vis > 0.0f) c += vis * terms(ctx.components & (Diffuse | Specular));
+      // specular terms are scaled by the visible part (docs/model.md §5).
+      c += t.ambient;
+      if (vis > 0.0f) c += vis * (t.diffuse + t.specular);
     }
   }
   return c;
 }
 
 }  // namespace
+
+LightTerms lightTerms(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
+                      glm::vec3 eye, const PointLight& L) {
+  const glm::vec3 toEye = glm::normalize(eye - P);
+  const glm::vec3 v =
+      glsl::illum_view_vector(static_cast<int>(ctx.model), toEye, ctx.infiniteViewer);
+  return termsAt(ctx, m, P, N, toEye, v, L);
+}
+
+PointTerms pointTerms(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
+                      glm::vec3 eye, const std::vector<PointLight>& lights) {
+  PointTerms p;
+  p.ambient = pointAmbient(ctx, m);
+  for (const PointLight& L : lights) {
+    const LightTerms t = lightTerms(ctx, m, P, N, eye, L);
+    p.ambient += t.ambient;
+    p.diffuse += t.diffuse;
+    p.specular += t.specular;
+  }
+  return p;
+}
 
 glm::vec3 shadePoint(const ShadingContext& ctx, const Material& m, glm::vec3 P, glm::vec3 N,
                      glm::vec3 eye, const std::vector<PointLight>& lights,

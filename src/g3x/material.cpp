@@ -2,6 +2,7 @@
 
 #include <epoxy/gl.h>
 
+#include "illum/shading/shading.h"
 #include "state.h"
 
 extern "C" {
@@ -13,7 +14,7 @@ void g3x_Material(G3Xcolor col, float ambi, float diff, float spec, float shine,
   glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, a);
   glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, d);
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, s);
-  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 128.0f * shine);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, illum::glsl::illum_gl_shininess(shine));
   if (illum::g3x::state().courseModel) illum::g3x::courseMaterial(col, ambi, diff, spec, shine);
 }
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <string>
+#include <vector>
 
 #include "illum/model.h"
 #include "illum/shading/shading.h"
@@ -74,8 +76,10 @@ TEST(Shading, CourseHighlightFalloffForTheFourExponents) {
   const float a = glm::radians(30.0f);
   const glm::vec3 v(std::sin(a), 0.0f, std::cos(a));
   const float c = std::cos(a);
-  const float expected[4][2] = {{0.2f, std::pow(c, 1.25f)}, {0.5f, c * c},
-                                {0.8f, std::pow(c, 5.0f)}, {0.99f, std::pow(c, 100.0f)}};
+  const float expected[4][2] = {{0.2f, std::pow(c, 1.25f)},
+                                {0.5f, c * c},
+                                {0.8f, std::pow(c, 5.0f)},
+                                {0.99f, std::pow(c, 100.0f)}};
   for (const auto& e : expected) {
     const glm::vec3 s = illum_specular(ILLUM_MODEL_COURSE, kN, w, v, kWhite, 1.0f, e[0], kWhite);
     EXPECT_NEAR(s.x, e[0] * e[1], 1e-5f) << "shine " << e[0];
@@ -87,19 +91,22 @@ TEST(Shading, ViewerBehindTheMirrorDirectionGetsNoHighlight) {
   const glm::vec3 w = glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f));
   const glm::vec3 v = glm::normalize(glm::vec3(1.0f, 0.0f, 0.05f));  // -u·w_r < 0
   ASSERT_LT(glm::dot(v, illum_mirror(kN, w)), 0.0f);
-  expectVec(illum_specular(ILLUM_MODEL_COURSE, kN, w, v, kWhite, 1.0f, 0.5f, kWhite), glm::vec3(0.0f));
+  expectVec(illum_specular(ILLUM_MODEL_COURSE, kN, w, v, kWhite, 1.0f, 0.5f, kWhite),
+            glm::vec3(0.0f));
 }
 
 TEST(Shading, ShineLimitsAreFinite) {
   // shine = 0: factor spec·shine = 0, exponent 1: no highlight.
   const glm::vec3 v = kN;
-  expectVec(illum_specular(ILLUM_MODEL_COURSE, kN, kN, v, kWhite, 1.0f, 0.0f, kWhite), glm::vec3(0.0f));
+  expectVec(illum_specular(ILLUM_MODEL_COURSE, kN, kN, v, kWhite, 1.0f, 0.0f, kWhite),
+            glm::vec3(0.0f));
   // shine = 1: limit of x^(1/(1-s)): 1 exactly along w_r, 0 elsewhere. Never NaN or inf.
   EXPECT_EQ(illum_course_highlight(1.0f, 1.0f), 1.0f);
   EXPECT_EQ(illum_course_highlight(0.999999f, 1.0f), 0.0f);
   EXPECT_EQ(illum_course_highlight(0.0f, 1.0f), 0.0f);
   for (float c : {-1.0f, 0.0f, 0.3f, 0.999f, 1.0f})
-    for (float s : {0.0f, 0.5f, 0.999f, 1.0f}) EXPECT_TRUE(std::isfinite(illum_course_highlight(c, s)));
+    for (float s : {0.0f, 0.5f, 0.999f, 1.0f})
+      EXPECT_TRUE(std::isfinite(illum_course_highlight(c, s)));
   const glm::vec3 sp = illum_specular(ILLUM_MODEL_COURSE, kN, kN, v, kWhite, 1.0f, 1.0f, kWhite);
   EXPECT_TRUE(std::isfinite(sp.x));
   EXPECT_NEAR(sp.x, 1.0f, 1e-6f);
@@ -122,7 +129,8 @@ TEST(Shading, OpenGlVariantUsesGlobalAmbientAndShininess128) {
   const glm::vec3 s = illum_specular(ILLUM_MODEL_OPENGL, kN, w, kN, kWhite, 1.0f, 0.5f, kWhite);
   EXPECT_NEAR(s.x, std::pow(nh, 64.0f), 1e-5f);
   // shininess 0: (N·H)^0 = 1 wherever N·L > 0.
-  EXPECT_NEAR(illum_specular(ILLUM_MODEL_OPENGL, kN, w, kN, kWhite, 1.0f, 0.0f, kWhite).x, 1.0f, 1e-6f);
+  EXPECT_NEAR(illum_specular(ILLUM_MODEL_OPENGL, kN, w, kN, kWhite, 1.0f, 0.0f, kWhite).x, 1.0f,
+              1e-6f);
 }
 
 TEST(Shading, PhongAndBlinnPhong) {
@@ -146,8 +154,8 @@ TEST(Shading, ComponentMasks) {
   const float nw = glm::dot(kN, w);
   const glm::vec3 d = 0.5f * nw * col, s = glm::vec3(0.5f * 0.5f);
   auto c = [&](int mask) {
-    return illum_light_contribution(ILLUM_MODEL_COURSE, mask, kN, w, v, col, 0.1f, 0.5f, 0.5f,
-                                    0.5f, kWhite, kWhite, kWhite);
+    return illum_light_contribution(ILLUM_MODEL_COURSE, mask, kN, w, v, col, 0.1f, 0.5f, 0.5f, 0.5f,
+                                    kWhite, kWhite, kWhite);
   };
   expectVec(c(ILLUM_DIFFUSE), d, 1e-5f);
   expectVec(c(ILLUM_SPECULAR), s, 1e-5f);
@@ -159,21 +167,21 @@ TEST(ShadePoint, SeveralLightsSumDiffuseAndSpecularAmbientOnce) {
   const Material m(glm::vec3(1.0f, 0.5f, 0.25f), 0.1f, 0.5f, 0.5f, 0.5f, 0.0f);
   const glm::vec3 P(0.0f), N = kN, eye(0.0f, 0.0f, 10.0f);
   PointLight l1, l2;
-  l1.position = glm::vec3(0.0f, 0.0f, 3.0f);           // along N: N·w = 1, w_r = v
-  l2.position = glm::vec3(3.0f, 0.0f, 3.0f);           // 45°: N·w = √½
+  l1.position = glm::vec3(0.0f, 0.0f, 3.0f);  // along N: N·w = 1, w_r = v
+  l2.position = glm::vec3(3.0f, 0.0f, 3.0f);  // 45°: N·w = √½
   l2.diffuse = glm::vec3(0.5f);
   l2.specular = glm::vec3(0.0f);
   ShadingContext ctx;
   const glm::vec3 c = shadePoint(ctx, m, P, N, eye, {l1, l2});
   const float k2 = std::sqrt(0.5f);
-  const glm::vec3 expected = 0.1f * m.color                // ambient once
+  const glm::vec3 expected = 0.1f * m.color  // ambient once
                              + 0.5f * 1.0f * m.color + 0.5f * 0.5f * glm::vec3(1.0f)  // light 1
                              + 0.5f * k2 * m.color * 0.5f;  // light 2: diffuse only
   expectVec(c, expected, 1e-5f);
   // Light 1 in shadow: its diffuse and specular go, ambient stays.
   const bool vis[2] = {false, true};
-  expectVec(shadePoint(ctx, m, P, N, eye, {l1, l2}, vis), 0.1f * m.color + 0.5f * k2 * m.color * 0.5f,
-            1e-5f);
+  expectVec(shadePoint(ctx, m, P, N, eye, {l1, l2}, vis),
+            0.1f * m.color + 0.5f * k2 * m.color * 0.5f, 1e-5f);
 }
 
 TEST(ShadePoint, OpenGlAmbientIs1Point2TimesAmbiColourWithOneWhiteLight) {
@@ -191,4 +199,121 @@ TEST(Model, NamesAndMasks) {
   EXPECT_EQ(parseComponents("ambient,specular"), Ambient | Specular);
   EXPECT_EQ(parseComponents("all"), AllComponents);
   EXPECT_THROW(parseComponents("ambient,shiny"), std::exception);
+}
+
+// lightTerms: one light at one point, against the hand-computed formulas of docs/model.md
+// §2 (course) and §3 (opengl), with the N·w ≤ 0 guard and the component mask.
+TEST(LightTerms, CourseVectorsAndTermsByHand) {
+  const Material m(glm::vec3(1.0f, 0.5f, 0.25f), 0.1f, 0.6f, 0.5f, 0.5f, 0.0f);
+  const glm::vec3 P(0.0f), eye(0.0f, 0.0f, 10.0f);
+  PointLight L;
+  L.position = glm::vec3(4.0f, 0.0f, 3.0f);  // w = (0.8, 0, 0.6): N·w = 0.6
+  L.diffuse = glm::vec3(0.5f);
+  const LightTerms t = lightTerms(ShadingContext{}, m, P, kN, eye, L);
+  ASSERT_TRUE(t.lit);
+  expectVec(t.N, kN);
+  expectVec(t.w, glm::vec3(0.8f, 0.0f, 0.6f));
+  expectVec(t.wr, glm::vec3(-0.8f, 0.0f, 0.6f));  // 2 (N·w) N − w
+  expectVec(t.toEye, kN);
+  expectVec(t.v, kN);                                  // course: the local viewer, v = −u
+  expectVec(t.ambient, glm::vec3(0.0f));               // §2: the course model never uses La
+  expectVec(t.diffuse, 0.6f * 0.6f * m.color * 0.5f);  // diff (N·w) Col Ld
+  // spec shine (v·w_r)^(1/(1−shine)) Ls = 0.5 · 0.5 · 0.6² (untinted).
+  expectVec(t.specular, glm::vec3(0.5f * 0.5f * 0.36f), 1e-6f);
+}
+
+TEST(LightTerms, OpenGlUsesTheInfiniteViewerAndTheLightsAmbient) {
+  const Material m(glm::vec3(0.5f, 1.0f, 0.25f), 0.2f, 0.6f, 0.5f, 0.5f, 0.0f);
+  ShadingContext ctx;
+  ctx.model = Model::OpenGL;
+  ctx.infiniteViewer = kN;
+  PointLight L;
+  L.position = glm::vec3(0.0f, 0.0f, 2.0f);  // w = N = V: N·H = 1
+  L.ambient = glm::vec3(0.5f);
+  // The eye off to one side: v is still the infinite viewer, −u is not.
+  const LightTerms t = lightTerms(ctx, m, glm::vec3(0.0f), kN, glm::vec3(3.0f, 0.0f, 4.0f), L);
+  expectVec(t.toEye, glm::vec3(0.6f, 0.0f, 0.8f));
+  expectVec(t.v, kN);
+  expectVec(t.ambient, 0.5f * 0.2f * m.color);  // La ambi col
+  expectVec(t.diffuse, 0.6f * 1.0f * m.color);  // diff (N·w) col Ld
+  expectVec(t.specular, 0.5f * m.color);        // spec col (N·H)^(128 shine) Ls, tinted
+}
+
+TEST(LightTerms, LightBelowTheHorizonGivesNoDiffuseNorSpecular) {
+  const Material m(glm::vec3(1.0f), 0.3f, 1.0f, 1.0f, 0.0f, 0.0f);  // shine 0: 0^0 = 1 (§3)
+  PointLight L;
+  L.position = glm::vec3(1.0f, 0.0f, -1.0f);  // N·w < 0
+  for (Model model : {Model::Course, Model::OpenGL, Model::Phong, Model::BlinnPhong}) {
+    ShadingContext ctx;
+    ctx.model = model;
+    const LightTerms t = lightTerms(ctx, m, glm::vec3(0.0f), kN, glm::vec3(0, 0, 5), L);
+    SCOPED_TRACE(modelName(model));
+    ASSERT_TRUE(t.lit);
+    expectVec(t.diffuse, glm::vec3(0.0f));
+    expectVec(t.specular, glm::vec3(0.0f));
+    // The opengl model's La term stays below the horizon (§3).
+    expectVec(t.ambient, model == Model::OpenGL ? glm::vec3(0.3f) : glm::vec3(0.0f));
+  }
+  // Exactly on the horizon (N·w = 0): nothing either.
+  L.position = glm::vec3(1.0f, 0.0f, 0.0f);
+  const LightTerms t = lightTerms(ShadingContext{}, m, glm::vec3(0.0f), kN, glm::vec3(0, 0, 5), L);
+  expectVec(t.diffuse + t.specular, glm::vec3(0.0f));
+}
+
+TEST(LightTerms, TheMaskKeepsOnlyTheNamedTerms) {
+  const Material m(glm::vec3(0.4f, 0.6f, 0.8f), 0.2f, 0.5f, 0.5f, 0.5f, 0.0f);
+  PointLight L;
+  L.position = glm::vec3(0.0f, 0.0f, 2.0f);
+  ShadingContext ctx;
+  ctx.model = Model::OpenGL;
+  ctx.infiniteViewer = kN;
+  const LightTerms all = lightTerms(ctx, m, glm::vec3(0.0f), kN, glm::vec3(0, 0, 5), L);
+  for (int mask = 1; mask <= AllComponents; ++mask) {
+    ctx.components = mask;
+    const LightTerms t = lightTerms(ctx, m, glm::vec3(0.0f), kN, glm::vec3(0, 0, 5), L);
+    SCOPED_TRACE(mask);
+    expectVec(t.ambient, (mask & Ambient) ? all.ambient : glm::vec3(0.0f));
+    expectVec(t.diffuse, (mask & Diffuse) ? all.diffuse : glm::vec3(0.0f));
+    expectVec(t.specular, (mask & Specular) ? all.specular : glm::vec3(0.0f));
+  }
+  EXPECT_GT(all.ambient.x * all.diffuse.x * all.specular.x, 0.0f);
+}
+
+TEST(LightTerms, ALightExactlyAtThePointLightsNothing) {
+  PointLight L;
+  L.position = glm::vec3(1.0f, 2.0f, 3.0f);
+  ShadingContext ctx;
+  ctx.model = Model::OpenGL;  // even its ambient term goes, as in shadePoint
+  const LightTerms t = lightTerms(ctx, Material{}, L.position, kN, glm::vec3(0, 0, 9), L);
+  EXPECT_FALSE(t.lit);
+  expectVec(t.ambient + t.diffuse + t.specular, glm::vec3(0.0f));
+}
+
+// The viewer's probe (pointTerms) shows what shadePoint draws, for every model and mask.
+TEST(PointTerms, SumToShadePointsColour) {
+  const Material m(glm::vec3(0.9f, 0.5f, 0.2f), 0.15f, 0.6f, 0.7f, 0.3f, 0.0f);
+  std::vector<PointLight> lights(3);
+  lights[0].position = glm::vec3(2.0f, 1.0f, 3.0f);
+  lights[1].position = glm::vec3(-1.0f, 0.5f, -2.0f);  // below the horizon at most points
+  lights[1].ambient = glm::vec3(0.3f);
+  lights[2].position = glm::vec3(0.5f, -3.0f, 1.0f);
+  lights[2].specular = glm::vec3(0.5f, 0.25f, 1.0f);
+  const glm::vec3 eye(4.0f, 3.0f, 5.0f);
+  const glm::vec3 points[][2] = {{{0, 0, 1}, {0, 0, 1}},
+                                 {{0.6f, 0, 0.8f}, {0.6f, 0, 0.8f}},
+                                 {{0, -0.8f, 0.6f}, {0, -0.8f, 0.6f}},
+                                 {{1, 0, 0}, {1, 0, 0}}};
+  for (Model model : {Model::Course, Model::OpenGL, Model::Phong, Model::BlinnPhong})
+    for (int mask : {int(AllComponents), int(Ambient), Diffuse | Specular, int(Specular)})
+      for (const auto& pn : points) {
+        ShadingContext ctx;
+        ctx.model = model;
+        ctx.components = mask;
+        ctx.sceneAmbient = glm::vec3(0.5f, 1.0f, 0.75f);
+        ctx.infiniteViewer = glm::normalize(eye);
+        const PointTerms p = pointTerms(ctx, m, pn[0], pn[1], eye, lights);
+        SCOPED_TRACE(std::string(modelName(model)) + " mask " + std::to_string(mask));
+        expectVec(p.ambient + p.diffuse + p.specular, shadePoint(ctx, m, pn[0], pn[1], eye, lights),
+                  1e-6f);
+      }
 }

@@ -11,6 +11,15 @@
 //   v : direction from P towards the viewer, v = -u (u is the direction of observation)
 //   col : the object's colour Col^Ω; La, Ld, Ls : the light's ambient/diffuse/specular colours
 // Each function returns one term so that a caller can switch any of them off.
+//
+// The constants below are the only definition of the values C++ and GLSL share: illum::Model
+// and illum::Component (illum/model.h) take their values from them, and the OpenGL renderer
+// sizes its light arrays (C++ and shader) with ILLUM_MAX_LIGHTS.
+
+// An output parameter: `out T` in GLSL; C++ (shading.h) defines it as a reference T&.
+#ifndef ILLUM_OUT
+#define ILLUM_OUT(T) out T
+#endif
 
 // The models, as in the scene-file key "model".
 const int ILLUM_MODEL_COURSE = 0;       // the course's model (model.md §2), the default
@@ -27,6 +36,10 @@ const int ILLUM_ALL_COMPONENTS = 7;
 // OpenGL's default global ambient light GL_LIGHT_MODEL_AMBIENT = (0.2, 0.2, 0.2, 1),
 // never changed by libg3x (model.md §3).
 const float ILLUM_GL_GLOBAL_AMBIENT = 0.2f;
+
+// The most lights the OpenGL renderer draws: the size of its shaders' light arrays
+// (src/gl/shaders/lighting.glsl) and of the C++ side that fills them (model.md §3).
+const int ILLUM_MAX_LIGHTS = 16;
 
 // x^e for x >= 0 without pow(0, e), which GLSL leaves undefined; 0^0 is taken as 1
 // (as OpenGL's fixed-function lighting does for shininess 0).
@@ -66,6 +79,16 @@ ILLUM_FN float illum_gl_shininess(float shine) {
 // GLSL's reflect(-w, N)).
 ILLUM_FN vec3 illum_mirror(vec3 N, vec3 w) {
   return 2.0f * dot(N, w) * N - w;
+}
+
+// The unit direction w from P towards a light at Lpos (model.md §1), written to w; false (w
+// left unset) when the light is exactly at P, where it lights nothing.
+ILLUM_FN bool illum_light_direction(vec3 P, vec3 Lpos, ILLUM_OUT(vec3) w) {
+  vec3 toLight = Lpos - P;
+  float d = length(toLight);
+  if (d <= 0.0f) return false;
+  w = toLight / d;
+  return true;
 }
 
 // Ambient term, counted once per point (not per light).
@@ -118,7 +141,8 @@ ILLUM_FN vec3 illum_specular(int model, vec3 N, vec3 w, vec3 v, vec3 col, float 
 }
 
 // The full contribution of one point light (its per-light ambient, diffuse and specular
-// terms), each kept only if its bit is set in `components`.
+// terms), each kept only if its bit is set in `components`. With one bit (ILLUM_AMBIENT,
+// ILLUM_DIFFUSE or ILLUM_SPECULAR) it is that term alone, as illum::lightTerms takes it.
 ILLUM_FN vec3 illum_light_contribution(int model, int components, vec3 N, vec3 w, vec3 v,
                                        vec3 col, float ambi, float diff, float spec,
                                        float shine, vec3 La, vec3 Ld, vec3 Ls) {

@@ -7,12 +7,15 @@
 namespace illum::glsl {
 using glm::clamp;
 using glm::dot;
+using glm::length;
 using glm::max;
 using glm::normalize;
 using glm::pow;
 using glm::vec3;
 
 #define ILLUM_FN inline
+#define ILLUM_OUT(T) T&
 #include "illumination.glsl"
+#undef ILLUM_OUT
 #undef ILLUM_FN
 }  // namespace illum::glsl

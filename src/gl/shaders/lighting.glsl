@@ -1,8 +1,7 @@
 // GLSL-side lighting state and the loop over the lights, around the shared formulas of
 // include/illum/shading/illumination.glsl (which the shader assembly places just before).
-// The C++ twin of shade() is illum::shadePoint (src/core/model.cpp).
-
-const int ILLUM_MAX_LIGHTS = 16;
+// The C++ twin of shade() is illum::shadePoint (src/core/model.cpp): both loops call the same
+// per-light functions, illum_light_direction and illum_light_contribution.
 
 uniform vec3 uEye;              // camera position A
 #ifdef ILLUM_FIXED_MODEL
@@ -13,7 +12,7 @@ uniform int uModel;             // ILLUM_MODEL_*
 uniform int uComponents;        // ILLUM_AMBIENT | ILLUM_DIFFUSE | ILLUM_SPECULAR
 uniform vec3 uSceneAmbient;     // the scene's ambient light
 uniform vec3 uInfiniteViewer;   // camera's backward axis (opengl model's V)
-uniform int uNumLights;
+uniform int uNumLights;        // at most ILLUM_MAX_LIGHTS (illumination.glsl)
 uniform vec3 uLightPos[ILLUM_MAX_LIGHTS];
 uniform vec3 uLightAmbient[ILLUM_MAX_LIGHTS];
 uniform vec3 uLightDiffuse[ILLUM_MAX_LIGHTS];
@@ -31,12 +30,10 @@ vec3 shade(vec3 P, vec3 N) {
   vec3 c = vec3(0.0);
   if ((uComponents & ILLUM_AMBIENT) != 0) c += illum_ambient(uModel, uColor, uAmbi, uSceneAmbient);
   for (int i = 0; i < uNumLights; ++i) {
-    vec3 toLight = uLightPos[i] - P;
-    float d = length(toLight);
-    if (d <= 0.0) continue;
-    c += illum_light_contribution(uModel, uComponents, N, toLight / d, v, uColor, uAmbi, uDiff,
-                                  uSpec, uShine, uLightAmbient[i], uLightDiffuse[i],
-                                  uLightSpecular[i]);
+    vec3 w;
+    if (!illum_light_direction(P, uLightPos[i], w)) continue;
+    c += illum_light_contribution(uModel, uComponents, N, w, v, uColor, uAmbi, uDiff, uSpec,
+                                  uShine, uLightAmbient[i], uLightDiffuse[i], uLightSpecular[i]);
   }
   return c;
 }
