@@ -55,12 +55,6 @@ void main() {
 }
 )";
 
-struct Course {
-  GLuint program = 0;
-  GLint color = -1, ambi = -1, diff = -1, spec = -1, shine = -1, lit = -1;
-  bool bound = false;
-} gCourse;
-
 std::string stage(const char* body) {
   std::string s = "#version 330 compatibility\n#define ILLUM_FN\n#line 1 1\n";
   s += illum::gl::illuminationGlsl();
@@ -72,18 +66,19 @@ std::string stage(const char* body) {
 }  // namespace
 
 void courseBegin() {
-  if (!gCourse.program) {
-    gCourse.program = illum::gl::buildProgram("g3x course model", stage(kVertex), stage(kFragment));
-    auto u = [](const char* n) { return glGetUniformLocation(gCourse.program, n); };
-    gCourse.color = u("uColor");
-    gCourse.ambi = u("uAmbi");
-    gCourse.diff = u("uDiff");
-    gCourse.spec = u("uSpec");
-    gCourse.shine = u("uShine");
-    gCourse.lit = u("uLit");
+  CourseProgram& c = state().course;
+  if (!c.program) {
+    c.program = illum::gl::buildProgram("g3x course model", stage(kVertex), stage(kFragment));
+    auto u = [&](const char* n) { return glGetUniformLocation(c.program, n); };
+    c.color = u("uColor");
+    c.ambi = u("uAmbi");
+    c.diff = u("uDiff");
+    c.spec = u("uSpec");
+    c.shine = u("uShine");
+    c.lit = u("uLit");
   }
-  glUseProgram(gCourse.program);
-  gCourse.bound = true;
+  glUseProgram(c.program);
+  c.bound = true;
   // libg3x's initial material is white (its light colours), shininess 0.
   courseMaterial(G3Xcolor{1, 1, 1, 0}, 1.0f, 1.0f, 1.0f, 0.0f);
   courseLighting(true);
@@ -91,21 +86,23 @@ void courseBegin() {
 
 void courseEnd() {
   glUseProgram(0);
-  gCourse.bound = false;
+  state().course.bound = false;
 }
 
 void courseMaterial(const G3Xcolor& col, float ambi, float diff, float spec, float shine) {
-  if (!gCourse.bound) return;
-  glUniform3f(gCourse.color, col.r, col.g, col.b);
-  glUniform1f(gCourse.ambi, ambi);
-  glUniform1f(gCourse.diff, diff);
-  glUniform1f(gCourse.spec, spec);
-  glUniform1f(gCourse.shine, shine);
+  const CourseProgram& c = state().course;
+  if (!c.bound) return;
+  glUniform3f(c.color, col.r, col.g, col.b);
+  glUniform1f(c.ambi, ambi);
+  glUniform1f(c.diff, diff);
+  glUniform1f(c.spec, spec);
+  glUniform1f(c.shine, shine);
 }
 
 void courseLighting(bool on) {
-  state().lighting = on;
-  if (gCourse.bound) glUniform1i(gCourse.lit, on ? 1 : 0);
+  G3xState& s = state();
+  s.lighting = on;
+  if (s.course.bound) glUniform1i(s.course.lit, on ? 1 : 0);
 }
 
 }  // namespace illum::g3x

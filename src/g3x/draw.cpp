@@ -16,7 +16,7 @@ extern "C" {
 // slices, 1 stack), then GLUT's cone of radius 4r and height 0.2h (4 slices, 1 stack), with
 // g3x_Material(col, .2, .8, 0, 0, 0), filled whatever the polygon mode.
 void g3x_Arrow(double r, double h, G3Xcolor col) {
-  static GLUquadric* quadric = nullptr;
+  GLUquadric*& quadric = illum::g3x::state().arrows.arrow;
   if (!quadric) quadric = gluNewQuadric();
   GLint modes[2] = {GL_FILL, GL_FILL};
   glGetIntegerv(GL_POLYGON_MODE, modes);
@@ -52,7 +52,7 @@ void g3x_ArrowVect(G3Xpoint O, G3Xvector V, double r, double h, G3Xcolor col) {
     // cylinder of 8 x 2 and a GLUT cone of 10 slices. 6d also calls glMaterialf(GL_SPECULAR, 0),
     // which the GL spec rejects and Mesa reads as a 4-vector past its one argument (stack
     // contents): its specular is unpredictable; here the previous specular stays.
-    static GLUquadric* quadric = nullptr;
+    GLUquadric*& quadric = illum::g3x::state().arrows.arrow6d;
     if (!quadric) quadric = gluNewQuadric();
     GLint modes[2] = {GL_FILL, GL_FILL};
     glGetIntegerv(GL_POLYGON_MODE, modes);

@@ -29,34 +29,26 @@ void* glutBitmapHelvetica18 = nullptr;
 
 namespace {
 
-struct Glyph {
-  bool ready = false;
-  int width = 0, height = 0;   // the bitmap (0 x 0 for a blank)
-  float xorig = 0, yorig = 0;  // the raster position's place in it (glBitmap's origin)
-  int advance = 0;             // pixels, as GLUT's glyphs
-  std::vector<GLubyte> bits;   // rows from the bottom, most significant bit first, byte-aligned
-};
+using illum::g3x::GlutFonts;
+using Glyph = illum::g3x::GlutGlyph;
 
 struct Font {
   void* id;
   float size;  // DejaVu Sans pixel height
   int height;  // freeglut's line height (glutBitmapHeight, the '\n' step)
-  std::array<Glyph, 256> glyphs{};
+  int index;   // its glyphs: GlutFonts::glyphs[index], in the state
 };
 
-std::array<Font, 7>& fonts() {
-  static std::array<Font, 7> f{{{&glutBitmap8By13, 13.0f, 14},
-                                {&glutBitmap9By15, 15.0f, 16},
-                                {&glutBitmapTimesRoman10, 10.0f, 14},
-                                {&glutBitmapTimesRoman24, 24.0f, 29},
-                                {&glutBitmapHelvetica10, 10.0f, 14},
-                                {&glutBitmapHelvetica12, 12.0f, 16},
-                                {&glutBitmapHelvetica18, 18.0f, 23}}};
-  return f;
-}
+const std::array<Font, GlutFonts::kFonts> kFonts{{{&glutBitmap8By13, 13.0f, 14, 0},
+                                                  {&glutBitmap9By15, 15.0f, 16, 1},
+                                                  {&glutBitmapTimesRoman10, 10.0f, 14, 2},
+                                                  {&glutBitmapTimesRoman24, 24.0f, 29, 3},
+                                                  {&glutBitmapHelvetica10, 10.0f, 14, 4},
+                                                  {&glutBitmapHelvetica12, 12.0f, 16, 5},
+                                                  {&glutBitmapHelvetica18, 18.0f, 23, 6}}};
 
-Font* fontOf(void* id) {
-  for (Font& f : fonts())
+const Font* fontOf(void* id) {
+  for (const Font& f : kFonts)
     if (f.id == id) return &f;
   return nullptr;
 }
@@ -67,8 +59,9 @@ std::string utf8(int c) {
   return {static_cast<char>(0xC0 | (c >> 6)), static_cast<char>(0x80 | (c & 0x3F))};
 }
 
-const Glyph& glyph(Font& f, int c) {
-  Glyph& g = f.glyphs[static_cast<std::size_t>(c)];
+const Glyph& glyph(const Font& f, int c) {
+  Glyph& g = illum::g3x::state()
+                 .glutFonts.glyphs[static_cast<std::size_t>(f.index)][static_cast<std::size_t>(c)];
   if (g.ready) return g;
   g.ready = true;
   // Control characters have no glyph (nor width); without the font, every glyph is blank.
@@ -147,9 +140,11 @@ void draw(const Glyph& g) {
            g.bits.empty() ? nullptr : g.bits.data());
 }
 
+// GLUT_ELAPSED_TIME's origin: set by glutInit, or taken at the first glutGet without it.
 std::chrono::steady_clock::time_point& start() {
-  static std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
-  return t;
+  illum::g3x::GlutClock& c = illum::g3x::state().glutClock;
+  if (!c.set) c.start = std::chrono::steady_clock::now(), c.set = true;
+  return c.start;
 }
 
 }  // namespace
@@ -186,14 +181,14 @@ int glutGet(GLenum query) {
 }
 
 void glutBitmapCharacter(void* font, int character) {
-  Font* f = fontOf(font);
+  const Font* f = fontOf(font);
   if (!f || character < 1 || character > 255) return;
   TextPass pass;
   draw(glyph(*f, character));
 }
 
 void glutBitmapString(void* font, const unsigned char* string) {
-  Font* f = fontOf(font);
+  const Font* f = fontOf(font);
   if (!f || !string) return;
   TextPass pass;
   float line = 0.0f;  // the advance since the line's start
@@ -210,13 +205,13 @@ void glutBitmapString(void* font, const unsigned char* string) {
 }
 
 int glutBitmapWidth(void* font, int character) {
-  Font* f = fontOf(font);
+  const Font* f = fontOf(font);
   if (!f || character < 1 || character > 255) return 0;
   return glyph(*f, character).advance;
 }
 
 int glutBitmapLength(void* font, const unsigned char* string) {
-  Font* f = fontOf(font);
+  const Font* f = fontOf(font);
   if (!f || !string) return 0;
   int longest = 0, line = 0;
   for (const unsigned char* c = string; *c; ++c) {

@@ -70,8 +70,8 @@ void vertex(Shape& s, float x, float y, float z, float nx, float ny, float nz) {
 std::uint16_t idx(int i) { return static_cast<std::uint16_t>(i); }
 
 void tooMany(const Shape& s, const char* what) {
-  static std::vector<std::string> warned;
   if (s.vertexCount() <= 65535) return;
+  std::vector<std::string>& warned = state().glutShapes.warnedTooMany;
   for (const std::string& w : warned)
     if (w == what) return;
   warned.emplace_back(what);

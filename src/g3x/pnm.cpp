@@ -22,26 +22,24 @@
 #include "g3x/g3x_pnm.h"
 #include "illum/error.h"
 #include "illum/image.h"
-#include "illum/texture.h"
 #include "illum/io/image_file.h"
+#include "illum/texture.h"
+#include "state.h"
+
+// The kept images (state.h) are freed with the state, at exit.
+illum::g3x::KeptImages::~KeptImages() {
+  for (auto& k : byName) {
+    std::free(k.second->map);
+    std::free(k.second);
+  }
+}
 
 namespace {
 
 void message(const std::string& what) { std::fprintf(stderr, "[g3x] %s\n", what.c_str()); }
 
 // The images g3x_ImageRead keeps for reuse (RELOAD false), by file name; freed at exit.
-struct Kept : std::map<std::string, G3Xpnm*> {
-  ~Kept() {
-    for (auto& k : *this) {
-      std::free(k.second->map);
-      std::free(k.second);
-    }
-  }
-};
-Kept& kept() {
-  static Kept images;
-  return images;
-}
+std::map<std::string, G3Xpnm*>& kept() { return illum::g3x::state().keptImages.byName; }
 
 bool isKept(const G3Xpnm* img) {
   for (const auto& k : kept())
@@ -83,16 +81,19 @@ class AsciiPixels {
       v = static_cast<uchar>(c - '0');
       return true;
     }
-    if (!std::isdigit(c)) fail("expected a pixel value (0 to " + std::to_string(max_) + "), got " + shown(c));
+    if (!std::isdigit(c))
+      fail("expected a pixel value (0 to " + std::to_string(max_) + "), got " + shown(c));
     const int at = line_;
     long value = 0;
-    for (; c != EOF && std::isdigit(c); c = get()) value = value > 1000000 ? value : 10 * value + (c - '0');
+    for (; c != EOF && std::isdigit(c); c = get())
+      value = value > 1000000 ? value : 10 * value + (c - '0');
     if (c != EOF && c != '#' && !std::isspace(c))
       fail("expected a pixel value (0 to " + std::to_string(max_) + "), got " + shown(c));
     if (c == '#') std::ungetc(c, f_);  // the comment is skipped by the next call
     if (value > max_)
-      throw illum::InputError(path_ + ":" + std::to_string(at) + ": value " + std::to_string(value) +
-                              " is above the maximum value " + std::to_string(max_));
+      throw illum::InputError(path_ + ":" + std::to_string(at) + ": value " +
+                              std::to_string(value) + " is above the maximum value " +
+                              std::to_string(max_));
     v = static_cast<uchar>(value);
     return true;
   }
@@ -138,8 +139,8 @@ std::vector<uchar> readPixels(std::FILE* f, const std::string& path, const illum
   }
   if (got < px.size())
     throw illum::InputError(path + ": truncated: " + std::to_string(got) + " of the " +
-                            std::to_string(px.size()) + " values of its " + std::to_string(h.width) +
-                            " x " + std::to_string(h.height) + " pixels");
+                            std::to_string(px.size()) + " values of its " +
+                            std::to_string(h.width) + " x " + std::to_string(h.height) + " pixels");
   return px;
 }
 
@@ -167,7 +168,8 @@ bool readPnm(G3Xpnm** img, const std::string& path, bool mpegSetup) {
     cw = cw / 16 * 16;
     ch = ch / 16 * 16;
     if (cw == 0 || ch == 0)
-      throw illum::InputError(path + ": " + std::to_string(h.width) + " x " + std::to_string(h.height) +
+      throw illum::InputError(path + ": " + std::to_string(h.width) + " x " +
+                              std::to_string(h.height) +
                               " pixels, too small to crop to multiples of 16 (G3X_MPEG_SETUP)");
     message(path + ": cropped to " + std::to_string(cw) + "x" + std::to_string(ch) +
             " (multiples of 16, G3X_MPEG_SETUP)");
@@ -176,7 +178,8 @@ bool readPnm(G3Xpnm** img, const std::string& path, bool mpegSetup) {
   (*img)->mode = h.kind;
   for (int y = 0; y < ch; ++y)
     std::memcpy((*img)->map + static_cast<std::size_t>(y) * cw * layer,
-                &px[static_cast<std::size_t>(y) * h.width * layer], static_cast<std::size_t>(cw) * layer);
+                &px[static_cast<std::size_t>(y) * h.width * layer],
+                static_cast<std::size_t>(cw) * layer);
   return true;
 }
 
@@ -258,7 +261,8 @@ bool g3x_ImageRead(G3Xpnm** img, const char* filename, bool MPEG_SETUP, bool REL
     w = w / 16 * 16;
     h = h / 16 * 16;
     if (w == 0 || h == 0) {
-      message(std::string(filename) + ": " + std::to_string(im.width) + " x " + std::to_string(im.height) +
+      message(std::string(filename) + ": " + std::to_string(im.width) + " x " +
+              std::to_string(im.height) +
               " pixels, too small to crop to multiples of 16 (G3X_MPEG_SETUP)");
       return false;
     }
@@ -266,7 +270,8 @@ bool g3x_ImageRead(G3Xpnm** img, const char* filename, bool MPEG_SETUP, bool REL
   if (!g3x_PnmAlloc(&fresh, w, h, 3, 256)) return false;
   fresh->mode = '6';
   for (int y = 0; y < h; ++y)  // bottom row first (libg3x: pnmflip -tb), for glTexImage2D
-    std::memcpy(fresh->map + static_cast<std::size_t>(h - 1 - y) * w * 3, im.at(0, y), static_cast<std::size_t>(w) * 3);
+    std::memcpy(fresh->map + static_cast<std::size_t>(h - 1 - y) * w * 3, im.at(0, y),
+                static_cast<std::size_t>(w) * 3);
   if (*img && !isKept(*img)) g3x_PnmFree(img);
   *img = fresh;
   if (!RELOAD) kept()[filename] = fresh;
@@ -284,7 +289,8 @@ bool g3x_PnmWrite(G3Xpnm* img, const char* filename, char mode, char* comment) {
   }
   const int layer = (mode == '3' || mode == '6') ? 3 : 1;
   if (img->layer != layer) {
-    message(std::string("g3x_PnmWrite: a ") + std::to_string(img->layer) + "-layer image cannot be written as P" + mode);
+    message(std::string("g3x_PnmWrite: a ") + std::to_string(img->layer) +
+            "-layer image cannot be written as P" + mode);
     return false;
   }
   // The whole file in memory, then written atomically (it appears whole or not at all).
@@ -307,7 +313,8 @@ bool g3x_PnmWrite(G3Xpnm* img, const char* filename, char mode, char* comment) {
     for (int y = 0; y < img->height; ++y) {
       std::fill(row.begin(), row.end(), 0);
       for (int x = 0; x < img->width; ++x)
-        if (img->map[static_cast<std::size_t>(y) * img->width + x]) row[x / 8] |= static_cast<char>(1 << (7 - x % 8));
+        if (img->map[static_cast<std::size_t>(y) * img->width + x])
+          row[x / 8] |= static_cast<char>(1 << (7 - x % 8));
       out.append(row.data(), row.size());
     }
   } else if (mode == '5' || mode == '6') {

@@ -1,13 +1,19 @@
 #pragma once
 // The state of a libg3x program on illum, in one object: one window (or headless drawing
 // area), one camera, one light, the callbacks, the controls, the text settings and the run's
-// progress — what libg3x keeps in its modules' statics. The C API reaches it through state().
+// progress — what libg3x keeps in its modules' statics — and what this layer keeps between
+// calls (the arrows' quadrics, the course program, GLUT's clock, glyphs and shape caches, the
+// kept images, the timers). The C API reaches it through state().
 
+#include <array>
+#include <chrono>
 #include <deque>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "g3x/g3x.h"
+#include "glut_geometry.h"
 #include "illum/camera.h"
 
 namespace illum::g3x {
@@ -52,6 +58,80 @@ struct TextAttributes {
   int vOffset = 4;
   char style = 'n';  // 'n', 'b' (drawn twice, 1 pixel apart), 'B' (three times)
   char pos = 'l';    // 'l', 'c', 'r'
+};
+
+/// The GLU quadrics of the arrows (draw.cpp): made at the first arrow, in the program's
+/// context, and kept (as libg3x's).
+struct ArrowQuadrics {
+  GLUquadric* arrow = nullptr;    // g3x_Arrow's cylinder
+  GLUquadric* arrow6d = nullptr;  // 6d's g3x_ArrowVect's cylinder (G3X_COMPAT=6d)
+};
+
+/// The course-model program (course.cpp, G3X_MODEL=course): built at the first courseBegin in
+/// the current context; its uniforms' locations; whether it is bound for the frame.
+struct CourseProgram {
+  GLuint program = 0;
+  GLint color = -1, ambi = -1, diff = -1, spec = -1, shine = -1, lit = -1;
+  bool bound = false;
+};
+
+/// GLUT_ELAPSED_TIME's origin (glut.cpp): glutInit, or the first glutGet without it.
+struct GlutClock {
+  bool set = false;
+  std::chrono::steady_clock::time_point start{};
+};
+
+/// One glyph of a GLUT bitmap font (glut.cpp), rasterised at its first use.
+struct GlutGlyph {
+  bool ready = false;
+  int width = 0, height = 0;   // the bitmap (0 x 0 for a blank)
+  float xorig = 0, yorig = 0;  // the raster position's place in it (glBitmap's origin)
+  int advance = 0;             // pixels, as GLUT's glyphs
+  std::vector<GLubyte> bits;   // rows from the bottom, most significant bit first, byte-aligned
+};
+
+/// The glyphs of GLUT's seven bitmap fonts (glut.cpp's font table gives their order), each
+/// made when first drawn or measured.
+struct GlutFonts {
+  static constexpr int kFonts = 7;
+  std::array<std::array<GlutGlyph, 256>, kFonts> glyphs{};
+};
+
+/// One shape of freeglut's teaset (teapot.cpp): the normals and index lists made at the first
+/// call, the vertices again when the size changes.
+struct TeasetCache {
+  bool ready = false;
+  float scale = 0.0f;
+  glut::Shape shape;
+};
+
+/// What freeglut's shapes remember (glut_shapes.cpp, teapot.cpp).
+struct GlutShapes {
+  std::vector<std::string> warnedTooMany;  // the shapes told once that their indices wrap
+  TeasetCache teasets[3][2];               // teapot, teacup, teaspoon; solid then wire
+};
+
+/// The images g3x_ImageRead keeps for reuse (RELOAD false), by file name (pnm.cpp); freed
+/// with the state, at exit.
+struct KeptImages {
+  KeptImages() = default;
+  KeptImages(const KeptImages&) = delete;
+  KeptImages& operator=(const KeptImages&) = delete;
+  ~KeptImages();
+  std::map<std::string, G3Xpnm*> byName;
+};
+
+/// One of libg3x's timers (tools.cpp): its origin, re-taken at the next call after a reset,
+/// and the buffer it returns (libg3x returns a static buffer).
+struct Timer {
+  bool start = true;
+  double origin = 0.0;
+  char text[64] = {};
+};
+
+/// g3x_ProcTimer's (processor time) and g3x_Chrono's (real time) timers.
+struct Timers {
+  Timer proc, real;
 };
 
 /// Everything a libg3x program's calls set or read (one per process, as libg3x's).
@@ -108,6 +188,15 @@ struct G3xState {
   bool clic = false;
   void (*mouseMoveAction)(G3Xpoint) = nullptr;
   double mouseSpeed = 0.005;  // 6e: radians per pixel of a left drag
+
+  // What the drawing helpers, GLUT, the images and the timers keep between calls.
+  ArrowQuadrics arrows;
+  CourseProgram course;
+  GlutClock glutClock;
+  GlutFonts glutFonts;
+  GlutShapes glutShapes;
+  KeptImages keptImages;
+  Timers timers;
 
   /// The illum camera of the current g3x camera (gluLookAt(pos, tar, upv), gluPerspective).
   Camera camera() const;

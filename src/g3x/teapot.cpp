@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "glut_geometry.h"
+#include "state.h"
 #include "teapot_data.h"
 
 namespace illum::g3x::glut {
@@ -177,14 +178,8 @@ void generate(const Teaset& t, float scale, const Basis& e, std::vector<float>& 
 
 // freeglut's shape of an object, solid or wire, kept from one call to the next: the
 // normals and the index lists are made at the first call, the vertices again when the size
-// changes.
-struct Cache {
-  bool ready = false;
-  float scale = 0.0f;
-  Shape shape;
-};
-
-const Shape& teasetShape(const Teaset& t, Cache& cache, float scale, bool wire) {
+// changes (the caches are the state's, GlutShapes::teasets).
+const Shape& teasetShape(const Teaset& t, TeasetCache& cache, float scale, bool wire) {
   if (cache.ready && scale == cache.scale) return cache.shape;
   const int n = wire ? kWireGrid : kSolidGrid;
   const Basis& e = basisFor(n);
@@ -238,11 +233,9 @@ const Teaset kTeapot{teaset::kTeapotRound, 6, teaset::kTeapotHalf, 4, nullptr, 0
 const Teaset kTeacup{teaset::kTeacupRound, 6, teaset::kTeacupHalf, 1, nullptr, 0, 1.5121f, false};
 const Teaset kTeaspoon{nullptr, 0, nullptr, 0, teaset::kTeaspoon, 16, -0.0315f, false};
 
-// The six caches: teapot, teacup, teaspoon, solid then wire.
-Cache gCaches[3][2];
-
+// `which`: the teapot, teacup or teaspoon's caches (0, 1, 2), solid then wire.
 void drawTeaset(const Teaset& t, int which, float scale, bool wire) {
-  draw(teasetShape(t, gCaches[which][wire ? 1 : 0], scale, wire));
+  draw(teasetShape(t, state().glutShapes.teasets[which][wire ? 1 : 0], scale, wire));
 }
 
 }  // namespace

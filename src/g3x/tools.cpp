@@ -10,14 +10,19 @@
 #include <ctime>
 
 #include "g3x/g3x_tools.h"
+#include "state.h"
 
 namespace {
 
-// "label hh:mm:ss" of a number of seconds, in a static buffer as libg3x returns it.
-char* format(char* buffer, std::size_t size, const char* label, double seconds) {
-  const long s = static_cast<long>(seconds);
-  std::snprintf(buffer, size, "%s : %02ld:%02ld:%02ld", label, s / 3600, (s / 60) % 60, s % 60);
-  return buffer;
+// The timer's "label hh:mm:ss" since its origin (taken now at its first call and at the first
+// after a reset), in its buffer, which is returned as libg3x returns its static buffer.
+char* elapsed(illum::g3x::Timer& t, const char* label, double now, bool reset) {
+  if (t.start) t.origin = now, t.start = false;
+  const long s = static_cast<long>(now - t.origin);
+  std::snprintf(t.text, sizeof t.text, "%s : %02ld:%02ld:%02ld", label, s / 3600, (s / 60) % 60,
+                s % 60);
+  if (reset) t.start = true;
+  return t.text;
 }
 
 double processorSeconds() {
@@ -40,25 +45,12 @@ double unitSigned() { return 1.0 - 2.0 * static_cast<double>(std::rand()) / (1.0
 extern "C" {
 
 char* g3x_ProcTimer(bool reset) {
-  static char text[64];
-  static bool start = true;
-  static double origin = 0.0;
-  const double now = processorSeconds();
-  if (start) origin = now, start = false;
-  format(text, sizeof text, "proc.", now - origin);
-  if (reset) start = true;
-  return text;
+  return elapsed(illum::g3x::state().timers.proc, "proc.", processorSeconds(), reset);
 }
 
+// At its first call libg3x returns NULL; "real. : 00:00:00" is safer to print.
 char* g3x_Chrono(bool reset) {
-  static char text[64];
-  static bool start = true;
-  static double origin = 0.0;
-  const double now = realSeconds();
-  if (start) origin = now, start = false;  // libg3x returns NULL here; "00:00:00" is safer to print
-  format(text, sizeof text, "real.", now - origin);
-  if (reset) start = true;
-  return text;
+  return elapsed(illum::g3x::state().timers.real, "real.", realSeconds(), reset);
 }
 
 void g3x_GetTime(G3Xclock* clock) {
@@ -86,10 +78,14 @@ int g3x_tempo(double tempo) {
   return 0;
 }
 
-double g3x_Rand_Percent(double root, double percent) { return root * (1.0 + percent * unitSigned()); }
+double g3x_Rand_Percent(double root, double percent) {
+  return root * (1.0 + percent * unitSigned());
+}
 
 double g3x_Rand_Delta(double root, double delta) { return root + delta * unitSigned(); }
 
-double g3x_Rand_MinMax(double min, double max) { return g3x_Rand_Delta(0.5 * (min + max), 0.5 * (max - min)); }
+double g3x_Rand_MinMax(double min, double max) {
+  return g3x_Rand_Delta(0.5 * (min + max), 0.5 * (max - min));
+}
 
 }  // extern "C"
