@@ -1,5 +1,5 @@
 #pragma once
-// libg3x's mouse and keys (docs/model.md §6, shared/LIBG3X.md §3).
+// libg3x's mouse and keys (docs/model.md §6, docs/libg3x.md §3).
 
 #include "view_state.h"
 

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "illum/error.h"
+#include "illum/log.h"
 #include "illum/gl/context.h"
 #include "illum/interaction.h"
 #include "illum/io/image_file.h"
@@ -25,7 +26,7 @@ namespace illum {
 
 void Draw::popMatrix() {
   if (stack_.empty()) {
-    std::fprintf(stderr, "illum: popMatrix without pushMatrix (ignored)\n");
+    logMessage(LogLevel::Error, "popMatrix without pushMatrix (ignored)");
     return;
   }
   current_ = stack_.back();
@@ -127,14 +128,14 @@ int Program::finish(int rc) {
 }
 
 int Program::fail(const char* what) {
-  std::fprintf(stderr, "illum: %s: %s\n", name_.c_str(), what);
+  logMessage(LogLevel::Error, name_ + ": " + what);
   return finish(1);
 }
 
 int Program::run() {
   if (width_ <= 0 || height_ <= 0) {
-    std::fprintf(stderr, "illum: %s: the window size must be positive, got %dx%d\n", name_.c_str(),
-                 width_, height_);
+    logMessage(LogLevel::Error, name_ + ": the window size must be positive, got " +
+                                    std::to_string(width_) + "x" + std::to_string(height_));
     return 1;
   }
   const char* snap = std::getenv("ILLUM_SNAPSHOT");
@@ -143,7 +144,7 @@ int Program::run() {
     try {
       frames = window::headlessFrames("ILLUM_FRAMES", 1, 1);  // default 1
     } catch (const InputError& e) {
-      std::fprintf(stderr, "illum: %s\n", e.what());
+      logMessage(LogLevel::Error, e.what());
       return 1;
     }
     return runHeadless(snap, frames);
@@ -277,7 +278,7 @@ class ProgramWindow : public window::Frontend {
         const std::string file = saveSnapshot(to8bit(fb_.read()), p_.name_, snapshot_);
         std::fprintf(stderr, "%s: wrote %s\n", p_.name_.c_str(), file.c_str());
       } catch (const InputError& e) {
-        std::fprintf(stderr, "illum: %s\n", e.what());
+        logMessage(LogLevel::Error, e.what());
       }
       snapshot_.clear();
     }
