@@ -7,7 +7,6 @@
 
 #include "illum/interaction.h"
 #include "illum/model.h"
-#include "illum/shading/shading.h"
 
 namespace illum::viewer {
 

@@ -19,6 +19,8 @@ enum class Model : int {
   Phong = glsl::ILLUM_MODEL_PHONG,
   BlinnPhong = glsl::ILLUM_MODEL_BLINN_PHONG,
 };
+static_assert(static_cast<int>(Model::BlinnPhong) + 1 == glsl::ILLUM_MODEL_COUNT,
+              "a model was added: illumination.glsl's ILLUM_MODEL_COUNT counts them");
 
 /// Component mask bits, valued as ILLUM_AMBIENT/DIFFUSE/SPECULAR of illumination.glsl.
 enum Component : int {

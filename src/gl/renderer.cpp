@@ -58,7 +58,7 @@ Mesh sphereProxy() {
 }
 
 struct Renderer::Impl {
-  std::array<ModelPrograms, 4> programs{};  // by Model, each built the first time it is drawn (programs.h)
+  std::array<ModelPrograms, glsl::ILLUM_MODEL_COUNT> programs{};  // by Model, each built the first time it is drawn (programs.h)
   Model model = Model::Course;              // of the frame being drawn
   bool findSolids = true;
   // The frame model's programs, built if needed.

@@ -26,6 +26,7 @@ const int ILLUM_MODEL_COURSE = 0;       // the course's model (model.md §2), th
 const int ILLUM_MODEL_OPENGL = 1;       // fixed-function OpenGL as libg3x sets it (model.md §3)
 const int ILLUM_MODEL_PHONG = 2;        // textbook Phong: (v.w_r)^(128 shine), local viewer
 const int ILLUM_MODEL_BLINN_PHONG = 3;  // textbook Blinn-Phong: (N.H)^(128 shine), local viewer
+const int ILLUM_MODEL_COUNT = 4;        // how many models there are (arrays indexed by model)
 
 // Component mask bits (the --components option).
 const int ILLUM_AMBIENT = 1;
