@@ -39,12 +39,12 @@
 #include <string>
 #include <vector>
 
-#include "illum/cpu/render.h"
-#include "illum/scene.h"
-#include "illum/scene_file.h"
-#include "illum/io/scene_files.h"
 #include "cpu/embree_scene.h"
 #include "cpu/optics.h"
+#include "illum/cpu/render.h"
+#include "illum/io/scene_files.h"
+#include "illum/scene.h"
+#include "illum/scene_file.h"
 
 namespace {
 
@@ -182,8 +182,12 @@ class TreeBuilder {
 
 RTCRay toRTC(const StoredRay& s) {
   RTCRay r;
-  r.org_x = s.org.x; r.org_y = s.org.y; r.org_z = s.org.z;
-  r.dir_x = s.dir.x; r.dir_y = s.dir.y; r.dir_z = s.dir.z;
+  r.org_x = s.org.x;
+  r.org_y = s.org.y;
+  r.org_z = s.org.z;
+  r.dir_x = s.dir.x;
+  r.dir_y = s.dir.y;
+  r.dir_z = s.dir.z;
   r.tnear = s.tnear;
   r.tfar = s.tfar;
   r.time = 0.0f;
@@ -229,8 +233,12 @@ std::size_t intersectAll8(RTCScene scene, const std::vector<StoredRay>& rays) {
                           const std::size_t i = p * 8 + k;
                           valid[k] = i < rays.size() ? -1 : 0;
                           const StoredRay& s = rays[std::min(i, rays.size() - 1)];
-                          rh.ray.org_x[k] = s.org.x; rh.ray.org_y[k] = s.org.y; rh.ray.org_z[k] = s.org.z;
-                          rh.ray.dir_x[k] = s.dir.x; rh.ray.dir_y[k] = s.dir.y; rh.ray.dir_z[k] = s.dir.z;
+                          rh.ray.org_x[k] = s.org.x;
+                          rh.ray.org_y[k] = s.org.y;
+                          rh.ray.org_z[k] = s.org.z;
+                          rh.ray.dir_x[k] = s.dir.x;
+                          rh.ray.dir_y[k] = s.dir.y;
+                          rh.ray.dir_z[k] = s.dir.z;
                           rh.ray.tnear[k] = s.tnear;
                           rh.ray.tfar[k] = s.tfar;
                           rh.ray.time[k] = 0.0f;
@@ -242,7 +250,8 @@ std::size_t intersectAll8(RTCScene scene, const std::vector<StoredRay>& rays) {
                         }
                         rtcIntersect8(valid, scene, &ctx, &rh);
                         for (int k = 0; k < 8; ++k)
-                          if (valid[k]) hitFlags[p * 8 + k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+                          if (valid[k])
+                            hitFlags[p * 8 + k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
                       }
                     });
   return static_cast<std::size_t>(std::count(hitFlags.begin(), hitFlags.end(), 1));
@@ -281,7 +290,8 @@ double medianTime(int runs, const std::function<void()>& f) {
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s SCENE.json [--width W] [--height H] [--runs N] [--json]\n", argv0);
+  std::fprintf(stderr, "usage: %s SCENE.json [--width W] [--height H] [--runs N] [--json]\n",
+               argv0);
   return 2;
 }
 
@@ -330,10 +340,12 @@ int main(int argc, char** argv) {
 
     // 2. Embree alone.
     std::size_t hitsPrimary = 0, hitsShadow = 0, hitsMirror = 0, hitsRefracted = 0;
-    const double tPrimary = medianTime(runs, [&] { hitsPrimary = intersectAll(handle, rays.primary); });
+    const double tPrimary =
+        medianTime(runs, [&] { hitsPrimary = intersectAll(handle, rays.primary); });
     const double tPrimary8 = medianTime(runs, [&] { intersectAll8(handle, rays.primary); });
     const double tShadow = medianTime(runs, [&] { hitsShadow = occludedAll(handle, rays.shadow); });
-    const double tMirror = medianTime(runs, [&] { hitsMirror = intersectAll(handle, rays.mirror); });
+    const double tMirror =
+        medianTime(runs, [&] { hitsMirror = intersectAll(handle, rays.mirror); });
     const double tRefracted =
         medianTime(runs, [&] { hitsRefracted = intersectAll(handle, rays.refracted); });
     const double tRaw = tPrimary + tShadow + tMirror + tRefracted;
@@ -342,7 +354,8 @@ int main(int argc, char** argv) {
     // 3. The whole renderer, and its Embree scene build alone.
     const double tBuild = medianTime(runs, [&] { const illum::cpu::EmbreeScene again(scene); });
     const illum::RenderOptions options(width, height);
-    const double tRender = medianTime(runs, [&] { const illum::Image img = illum::render(scene, options); });
+    const double tRender =
+        medianTime(runs, [&] { const illum::Image img = illum::render(scene, options); });
 
     const double total = static_cast<double>(rays.total());
     const double rawRate = total / tRaw / 1e6, raw8Rate = total / tRaw8 / 1e6;
@@ -354,7 +367,8 @@ int main(int argc, char** argv) {
           "{\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"threads\": %d, \"runs\": %d,\n"
           " \"rays\": {\"primary\": %zu, \"shadow\": %zu, \"mirror\": %zu, \"refracted\": %zu, "
           "\"total\": %zu, \"shadow_below_horizon\": %zu},\n"
-          " \"hits\": {\"primary\": %zu, \"shadow_occluded\": %zu, \"mirror\": %zu, \"refracted\": %zu},\n"
+          " \"hits\": {\"primary\": %zu, \"shadow_occluded\": %zu, \"mirror\": %zu, \"refracted\": "
+          "%zu},\n"
           " \"max_depth\": %d,\n"
           " \"seconds\": {\"primary\": %.6f, \"primary_packets8\": %.6f, \"shadow\": %.6f, "
           "\"mirror\": %.6f, \"refracted\": %.6f, \"raw\": %.6f, \"raw_packets8\": %.6f, "
@@ -364,8 +378,8 @@ int main(int argc, char** argv) {
           path.c_str(), width, height, threads, runs, rays.primary.size(), rays.shadow.size(),
           rays.mirror.size(), rays.refracted.size(), rays.total(), rays.shadowBelowHorizon,
           hitsPrimary, hitsShadow, hitsMirror, hitsRefracted, rays.maxDepth, tPrimary, tPrimary8,
-          tShadow, tMirror, tRefracted, tRaw, tRaw8, tBuild, tRender, rawRate, raw8Rate,
-          illumRate, traceRate);
+          tShadow, tMirror, tRefracted, tRaw, tRaw8, tBuild, tRender, rawRate, raw8Rate, illumRate,
+          traceRate);
       return 0;
     }
     std::printf("%s at %dx%d, %d threads, medians of %d runs\n", path.c_str(), width, height,
@@ -386,9 +400,10 @@ int main(int argc, char** argv) {
                 rays.shadowBelowHorizon);
     std::printf("deepest bounce: %d (raytrace.depth %d)\n", rays.maxDepth, scene.raytrace.depth);
     std::printf("Embree scene build: %.4f s\n", tBuild);
-    std::printf("illum::render (build included): %.4f s -> %.2f Mrays/s = %.0f %% of raw "
-                "(%.0f %% of raw with 8-wide primaries)\n",
-                tRender, illumRate, 100.0 * illumRate / rawRate, 100.0 * illumRate / raw8Rate);
+    std::printf(
+        "illum::render (build included): %.4f s -> %.2f Mrays/s = %.0f %% of raw "
+        "(%.0f %% of raw with 8-wide primaries)\n",
+        tRender, illumRate, 100.0 * illumRate / rawRate, 100.0 * illumRate / raw8Rate);
     std::printf("illum::render minus build: %.4f s -> %.2f Mrays/s = %.0f %% of raw\n",
                 tRender - tBuild, traceRate, 100.0 * traceRate / rawRate);
   } catch (const std::exception& e) {

@@ -33,10 +33,10 @@
 #include <vector>
 
 #include "gl/embedded_glsl.h"
-#include "illum/gl/shader.h"
 #include "illum/cpu/figures.h"
 #include "illum/gl/context.h"
 #include "illum/gl/renderer.h"
+#include "illum/gl/shader.h"
 #include "illum/material.h"
 #include "illum/primitives.h"
 #include "illum/transform.h"
@@ -70,10 +70,13 @@ BenchScene makeBenchScene(const std::string& name) {
     return b;
   }
   int res = 0;
-  if (name == "mesh100k") res = 316;   // 2·316·158 = 99,856 triangles
-  else if (name == "mesh1m") res = 1000;  // 2·1000·500 = 1,000,000 triangles
+  if (name == "mesh100k")
+    res = 316;  // 2·316·158 = 99,856 triangles
+  else if (name == "mesh1m")
+    res = 1000;  // 2·1000·500 = 1,000,000 triangles
   else {
-    std::fprintf(stderr, "gl_bench: unknown scene \"%s\" (shine, mesh100k, mesh1m)\n", name.c_str());
+    std::fprintf(stderr, "gl_bench: unknown scene \"%s\" (shine, mesh100k, mesh1m)\n",
+                 name.c_str());
     std::exit(2);
   }
   const Material m(glm::vec3(0.85f, 0.25f, 0.15f), 0.1f, 0.5f, 0.5f, 0.8f, 0.0f);
@@ -124,7 +127,8 @@ std::vector<Stats> measure(const std::vector<Variant>& variants, const Options& 
     for (const auto& v : variants) round += timeFrame(v);
   }
   const double budget = o.budget * 1000.0 * static_cast<double>(k) / 3.0;  // budget per 3 variants
-  const int rounds = std::clamp(static_cast<int>(budget / std::max(round, 1e-3)), o.minFrames, o.maxFrames);
+  const int rounds =
+      std::clamp(static_cast<int>(budget / std::max(round, 1e-3)), o.minFrames, o.maxFrames);
   std::vector<std::vector<double>> ms(k);
   for (int r = 0; r < rounds; ++r)
     for (std::size_t j = 0; j < k; ++j) {
@@ -156,7 +160,8 @@ struct MinimalMesh {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
                  GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.triangles.size() * sizeof(glm::uvec3)),
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(m.triangles.size() * sizeof(glm::uvec3)),
                  m.triangles.data(), GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
@@ -272,15 +277,19 @@ class MinimalGl {
     // (ILLUM_FIXED_MODEL; in the diagnostic, the model a uniform, as before the renderer had
     // a program per model) and, per vertex, with ILLUM_PER_VERTEX.
     const std::string fixed =
-        um ? std::string() : "#define ILLUM_FIXED_MODEL " + std::to_string(static_cast<int>(s.model)) + "\n";
+        um ? std::string()
+           : "#define ILLUM_FIXED_MODEL " + std::to_string(static_cast<int>(s.model)) + "\n";
     const std::string defs = fixed + (pv ? "#define ILLUM_PER_VERTEX 1\n" : "");
     const char* defines = defs.c_str();
-    meshProgram_ = buildProgram("mesh", assembleStage(embedded::mesh_vert, true, defines),
-                                assembleStage(pv ? kPassThroughFrag : embedded::mesh_frag, true, defines));
-    sphereProgram_ = buildProgram("sphere", assembleStage(embedded::sphere_vert, true, fixed.c_str()),
-                                  assembleStage(embedded::sphere_frag, true, fixed.c_str()));
+    meshProgram_ =
+        buildProgram("mesh", assembleStage(embedded::mesh_vert, true, defines),
+                     assembleStage(pv ? kPassThroughFrag : embedded::mesh_frag, true, defines));
+    sphereProgram_ =
+        buildProgram("sphere", assembleStage(embedded::sphere_vert, true, fixed.c_str()),
+                     assembleStage(embedded::sphere_frag, true, fixed.c_str()));
     const glm::mat4 clipFromWorld =
-        s.camera.clipFromView(static_cast<float>(w) / static_cast<float>(h)) * s.camera.viewFromWorld();
+        s.camera.clipFromView(static_cast<float>(w) / static_cast<float>(h)) *
+        s.camera.viewFromWorld();
     setFrameUniforms(meshProgram_, s, clipFromWorld, pv);
     setFrameUniforms(sphereProgram_, s, clipFromWorld, false);
     proxy_.upload(illum::gl::sphereProxy());  // the renderer's impostor proxy
@@ -361,7 +370,8 @@ class MinimalGl {
 class ImmediateGl {
  public:
   // cull: back faces culled (GL_CULL_FACE, GL_BACK), as libg3x 6e's demos leave the state.
-  ImmediateGl(const Scene& s, int w, int h, bool cull) : scene_(s), width_(w), height_(h), cull_(cull) {
+  ImmediateGl(const Scene& s, int w, int h, bool cull)
+      : scene_(s), width_(w), height_(h), cull_(cull) {
     sphere_ = DoubleMesh(makeSphere(1.0f, 32));  // glutSolidSphere(1, 32, 16)
     for (const Object& o : s.objects)
       if (o.kind == Object::Kind::Mesh) {
@@ -371,7 +381,7 @@ class ImmediateGl {
       }
     const float aspect = static_cast<float>(w) / static_cast<float>(h);
     projection_ = s.camera.clipFromView(aspect);  // gluPerspective(40, aspect, 1, 100)
-    view_ = s.camera.viewFromWorld();              // gluLookAt(eye, target, up)
+    view_ = s.camera.viewFromWorld();             // gluLookAt(eye, target, up)
     glEnable(GL_LIGHTING);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_NORMALIZE);
@@ -476,8 +486,8 @@ struct Row {
   std::size_t triangles = 0, sphereTriangles = 0, spheres = 0;
   Stats illum, minimal, illumPerVertex, minimalPerVertex, minimalUniformModel, immediate;
   Stats illumNoCull, immediateCull, illumNoCpu;
-  std::size_t submitted = 0;  // mesh triangles illum handed to GL in a frame (CPU culling)
-  bool software = false;      // illum saw a software rasteriser (CpuCulling::Auto culls)
+  std::size_t submitted = 0;      // mesh triangles illum handed to GL in a frame (CPU culling)
+  bool software = false;          // illum saw a software rasteriser (CpuCulling::Auto culls)
   int culled = 0, meshDraws = 0;  // illum's draws that culled back faces, of its mesh draws
   double uploadPlain = 0, uploadSolids = 0;  // setScene ms without and with finding solids
   std::string check, checkPerVertex, checkUniformModel, checkNoCull, checkNoCpu;
@@ -500,8 +510,10 @@ std::string compareImages(const Image& a, const Image& b) {
     maxDiff = std::max(maxDiff, m);
   }
   char buf[160];
-  if (differ == 0) std::snprintf(buf, sizeof buf, "identical");
-  else std::snprintf(buf, sizeof buf, "DIFFERENT: %zu pixels, max %.3g", differ, maxDiff);
+  if (differ == 0)
+    std::snprintf(buf, sizeof buf, "identical");
+  else
+    std::snprintf(buf, sizeof buf, "DIFFERENT: %zu pixels, max %.3g", differ, maxDiff);
   return buf;
 }
 
@@ -529,17 +541,25 @@ Options parse(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--width") o.width = std::stoi(value());
-    else if (a == "--height") o.height = std::stoi(value());
-    else if (a == "--budget") o.budget = std::stod(value());
-    else if (a == "--max-frames") o.maxFrames = std::stoi(value());
-    else if (a == "--min-frames") o.minFrames = std::stoi(value());
-    else if (a == "--scenes") o.scenes = split(value());
-    else if (a == "--give-back-frame-memory") o.keepFrameMemory = false;
+    if (a == "--width")
+      o.width = std::stoi(value());
+    else if (a == "--height")
+      o.height = std::stoi(value());
+    else if (a == "--budget")
+      o.budget = std::stod(value());
+    else if (a == "--max-frames")
+      o.maxFrames = std::stoi(value());
+    else if (a == "--min-frames")
+      o.minFrames = std::stoi(value());
+    else if (a == "--scenes")
+      o.scenes = split(value());
+    else if (a == "--give-back-frame-memory")
+      o.keepFrameMemory = false;
     else {
-      std::fprintf(stderr,
-                   "usage: gl_bench [--width W] [--height H] [--budget SECONDS] [--max-frames N] "
-                   "[--min-frames N] [--scenes shine,mesh100k,mesh1m] [--give-back-frame-memory]\n");
+      std::fprintf(
+          stderr,
+          "usage: gl_bench [--width W] [--height H] [--budget SECONDS] [--max-frames N] "
+          "[--min-frames N] [--scenes shine,mesh100k,mesh1m] [--give-back-frame-memory]\n");
       std::exit(a == "--help" || a == "-h" ? 0 : 2);
     }
   }
@@ -593,8 +613,10 @@ int main(int argc, char** argv) {
         row.uploadSolids = std::chrono::duration<double, std::milli>(t2 - t1).count();
       }
       auto minimal = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height);
-      auto minimalPv = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerVertexPassThrough);
-      auto minimalUm = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height, MinimalMode::PerPixelUniformModel);
+      auto minimalPv = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height,
+                                                   MinimalMode::PerVertexPassThrough);
+      auto minimalUm = std::make_unique<MinimalGl>(b.scene, opt.width, opt.height,
+                                                   MinimalMode::PerPixelUniformModel);
       compat->makeCurrent();
       glPushAttrib(GL_ALL_ATTRIB_BITS);
       ImmediateGl imm(b.scene, opt.width, opt.height, false);
@@ -608,8 +630,14 @@ int main(int argc, char** argv) {
       // And without culling solids' back faces either.
       noCull.cullSolids = false;
       noCull.cpuCulling = illum::gl::CpuCulling::Never;
-      const auto onCore = [&] { core->makeCurrent(); coreFb->bind(); };
-      const auto onCompat = [&] { compat->makeCurrent(); compatFb->bind(); };
+      const auto onCore = [&] {
+        core->makeCurrent();
+        coreFb->bind();
+      };
+      const auto onCompat = [&] {
+        compat->makeCurrent();
+        compatFb->bind();
+      };
       const std::vector<Stats> st = measure({{onCore, [&] { renderer->draw(b.scene, pp); }},
                                              {onCore, [&] { minimal->frame(); }},
                                              {onCompat, [&] { imm.frame(); }},
@@ -637,7 +665,8 @@ int main(int argc, char** argv) {
       row.coverImmediate = coverage(compatFb->read(), b.scene.background);
       glPopAttrib();
       const GLenum err = glGetError();
-      if (err != GL_NO_ERROR) std::fprintf(stderr, "gl_bench: GL error 0x%x in immediate mode\n", err);
+      if (err != GL_NO_ERROR)
+        std::fprintf(stderr, "gl_bench: GL error 0x%x in immediate mode\n", err);
       onCore();
       renderer->draw(b.scene, pp);
       row.culled = renderer->culledDraws();
@@ -658,20 +687,23 @@ int main(int argc, char** argv) {
       const Image apv = coreFb->read();
       minimalPv->frame();
       row.checkPerVertex = compareImages(apv, coreFb->read());
-      if (glGetError() != GL_NO_ERROR) std::fprintf(stderr, "gl_bench: GL error in the core context\n");
+      if (glGetError() != GL_NO_ERROR)
+        std::fprintf(stderr, "gl_bench: GL error in the core context\n");
       renderer.reset();
       minimal.reset();
       minimalPv.reset();
       minimalUm.reset();
       std::fprintf(stderr,
-                   "%-9s illum %.2f (without CPU culling %.2f, %zu of %zu triangles handed to GL)  minimal %.2f  immediate %.2f (culled %.2f)  illum without culling %.2f  "
+                   "%-9s illum %.2f (without CPU culling %.2f, %zu of %zu triangles handed to GL)  "
+                   "minimal %.2f  immediate %.2f (culled %.2f)  illum without culling %.2f  "
                    "illum per-vertex %.2f  "
                    "pass-through per-vertex %.2f  model-uniform per-pixel %.2f ms (%d frames) "
                    "%s; per-vertex %s; model-uniform %s\n",
-                   b.name.c_str(), row.illum.median, row.illumNoCpu.median, row.submitted, row.triangles, row.minimal.median, row.immediate.median,
-                   row.immediateCull.median, row.illumNoCull.median, row.illumPerVertex.median, row.minimalPerVertex.median, row.minimalUniformModel.median,
-                   row.illum.frames, row.check.c_str(), row.checkPerVertex.c_str(),
-                   row.checkUniformModel.c_str());
+                   b.name.c_str(), row.illum.median, row.illumNoCpu.median, row.submitted,
+                   row.triangles, row.minimal.median, row.immediate.median,
+                   row.immediateCull.median, row.illumNoCull.median, row.illumPerVertex.median,
+                   row.minimalPerVertex.median, row.minimalUniformModel.median, row.illum.frames,
+                   row.check.c_str(), row.checkPerVertex.c_str(), row.checkUniformModel.c_str());
     }
     core->makeCurrent();
     coreFb.reset();
@@ -686,62 +718,83 @@ int main(int argc, char** argv) {
   }
 
   std::printf("GL_RENDERER: %s\n", coreRenderer.c_str());
-  std::printf("core context: %s; compatibility context: %s\n", coreVersion.c_str(), compatVersion.c_str());
-  std::printf("%dx%d, each frame ends with glFinish(); medians after %d warm-up frames; all variants "
-              "interleaved frame by frame (untimed context switches)\n\n",
-              opt.width, opt.height, opt.warmup);
-  std::printf("| scene | triangles | illum median ms | illum without CPU culling, ms | minimal GL median ms | "
-              "overhead (illum without CPU culling / minimal) | "
-              "immediate-mode median ms | immediate / illum | immediate mode, back faces culled, ms | "
-              "that / illum | frames | illum frame = minimal frame |\n");
+  std::printf("core context: %s; compatibility context: %s\n", coreVersion.c_str(),
+              compatVersion.c_str());
+  std::printf(
+      "%dx%d, each frame ends with glFinish(); medians after %d warm-up frames; all variants "
+      "interleaved frame by frame (untimed context switches)\n\n",
+      opt.width, opt.height, opt.warmup);
+  std::printf(
+      "| scene | triangles | illum median ms | illum without CPU culling, ms | minimal GL median "
+      "ms | "
+      "overhead (illum without CPU culling / minimal) | "
+      "immediate-mode median ms | immediate / illum | immediate mode, back faces culled, ms | "
+      "that / illum | frames | illum frame = minimal frame |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
   bool allIdentical = true;
   for (const Row& r : rows) {
     const double overhead = 100.0 * (r.illumNoCpu.median - r.minimal.median) / r.minimal.median;
     std::string tri = std::to_string(r.triangles);
     if (r.spheres)
-      tri = std::to_string(r.spheres) + " exact spheres (illum, minimal: " + std::to_string(illum::gl::sphereProxy().triangleCount() * r.spheres) +
-            " impostor-proxy triangles; immediate: " + std::to_string(r.sphereTriangles * r.spheres) + ")";
-    std::printf("| %s | %s | %.2f | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %.2f | %.2f | %d | %s |\n", r.scene.c_str(),
-                tri.c_str(), r.illum.median, r.illumNoCpu.median, r.minimal.median, overhead, r.immediate.median,
-                r.immediate.median / r.illum.median, r.immediateCull.median,
-                r.immediateCull.median / r.illum.median, r.illum.frames, r.check.c_str());
+      tri =
+          std::to_string(r.spheres) + " exact spheres (illum, minimal: " +
+          std::to_string(illum::gl::sphereProxy().triangleCount() * r.spheres) +
+          " impostor-proxy triangles; immediate: " + std::to_string(r.sphereTriangles * r.spheres) +
+          ")";
+    std::printf(
+        "| %s | %s | %.2f | %.2f | %.2f | %+.1f %% | %.2f | %.2f | %.2f | %.2f | %d | %s |\n",
+        r.scene.c_str(), tri.c_str(), r.illum.median, r.illumNoCpu.median, r.minimal.median,
+        overhead, r.immediate.median, r.immediate.median / r.illum.median, r.immediateCull.median,
+        r.immediateCull.median / r.illum.median, r.illum.frames, r.check.c_str());
     allIdentical = allIdentical && r.check == "identical" && r.checkNoCpu == "identical";
   }
-  std::printf("\nillum's CPU culling (DrawOptions::cpuCulling, Auto: on for meshes of 20,000 triangles or more on "
-              "a software rasteriser), per pixel:\n\n");
-  std::printf("| scene | mesh triangles | handed to GL | illum without CPU culling, ms | illum, ms | speed-up | "
-              "images |\n");
+  std::printf(
+      "\nillum's CPU culling (DrawOptions::cpuCulling, Auto: on for meshes of 20,000 triangles or "
+      "more on "
+      "a software rasteriser), per pixel:\n\n");
+  std::printf(
+      "| scene | mesh triangles | handed to GL | illum without CPU culling, ms | illum, ms | "
+      "speed-up | "
+      "images |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---|\n");
   for (const Row& r : rows)
-    std::printf("| %s | %zu | %zu%s | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(), r.triangles, r.submitted,
-                r.software ? "" : " (not a software rasteriser)", r.illumNoCpu.median, r.illum.median,
-                r.illumNoCpu.median / r.illum.median, r.checkNoCpu.c_str());
-  std::printf("\nillum's back-face culling of solids (DrawOptions::cullSolids), per pixel, both without CPU "
-              "culling:\n\n");
-  std::printf("| scene | illum without culling, median ms | illum, median ms | speed-up | "
-              "mesh draws culled | images | upload (setScene) ms, without / with finding solids |\n");
+    std::printf("| %s | %zu | %zu%s | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(), r.triangles,
+                r.submitted, r.software ? "" : " (not a software rasteriser)", r.illumNoCpu.median,
+                r.illum.median, r.illumNoCpu.median / r.illum.median, r.checkNoCpu.c_str());
+  std::printf(
+      "\nillum's back-face culling of solids (DrawOptions::cullSolids), per pixel, both without "
+      "CPU "
+      "culling:\n\n");
+  std::printf(
+      "| scene | illum without culling, median ms | illum, median ms | speed-up | "
+      "mesh draws culled | images | upload (setScene) ms, without / with finding solids |\n");
   std::printf("|---|---:|---:|---:|---:|---|---:|\n");
   for (const Row& r : rows) {
     std::printf("| %s | %.2f | %.2f | %.2f | %d of %d | %s | %.1f / %.1f |\n", r.scene.c_str(),
-                r.illumNoCull.median, r.illumNoCpu.median, r.illumNoCull.median / r.illumNoCpu.median, r.culled,
-                r.meshDraws, r.checkNoCull.c_str(), r.uploadPlain, r.uploadSolids);
+                r.illumNoCull.median, r.illumNoCpu.median,
+                r.illumNoCull.median / r.illumNoCpu.median, r.culled, r.meshDraws,
+                r.checkNoCull.c_str(), r.uploadPlain, r.uploadSolids);
   }
-  std::printf("\nPer-vertex (Gouraud) shading, the like-for-like opponent of fixed-function immediate mode "
-              "(exact spheres tessellated at 32, as immediate mode draws them):\n\n");
-  std::printf("| scene | illum per-vertex median ms | immediate / illum per-vertex | "
-              "minimal per-vertex, pass-through fragment shader, median ms | "
-              "illum per-vertex / pass-through | images |\n");
+  std::printf(
+      "\nPer-vertex (Gouraud) shading, the like-for-like opponent of fixed-function immediate mode "
+      "(exact spheres tessellated at 32, as immediate mode draws them):\n\n");
+  std::printf(
+      "| scene | illum per-vertex median ms | immediate / illum per-vertex | "
+      "minimal per-vertex, pass-through fragment shader, median ms | "
+      "illum per-vertex / pass-through | images |\n");
   std::printf("|---|---:|---:|---:|---:|---|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(), r.illumPerVertex.median,
-                r.immediate.median / r.illumPerVertex.median, r.minimalPerVertex.median,
-                r.illumPerVertex.median / r.minimalPerVertex.median, r.checkPerVertex.c_str());
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(),
+                r.illumPerVertex.median, r.immediate.median / r.illumPerVertex.median,
+                r.minimalPerVertex.median, r.illumPerVertex.median / r.minimalPerVertex.median,
+                r.checkPerVertex.c_str());
     allIdentical = allIdentical && r.checkPerVertex == "identical";
   }
-  std::printf("\nPer pixel, the programs with the model a uniform instead of a constant (diagnostic):\n\n");
-  std::printf("| scene | illum median ms | minimal, model a uniform, median ms | "
-              "model a uniform / illum | images |\n");
+  std::printf(
+      "\nPer pixel, the programs with the model a uniform instead of a constant (diagnostic):\n\n");
+  std::printf(
+      "| scene | illum median ms | minimal, model a uniform, median ms | "
+      "model a uniform / illum | images |\n");
   std::printf("|---|---:|---:|---:|---|\n");
   for (const Row& r : rows) {
     std::printf("| %s | %.2f | %.2f | %.2f | %s |\n", r.scene.c_str(), r.illum.median,
@@ -749,14 +802,16 @@ int main(int argc, char** argv) {
                 r.checkUniformModel.c_str());
     allIdentical = allIdentical && r.checkUniformModel == "identical";
   }
-  std::printf("\nmin ms (illum / minimal / immediate / immediate culled / illum per-vertex / pass-through "
-              "per-vertex / illum without culling / illum without CPU culling):");
+  std::printf(
+      "\nmin ms (illum / minimal / immediate / immediate culled / illum per-vertex / pass-through "
+      "per-vertex / illum without culling / illum without CPU culling):");
   for (const Row& r : rows)
-    std::printf("  %s %.2f / %.2f / %.2f / %.2f / %.2f / %.2f / %.2f / %.2f", r.scene.c_str(), r.illum.min,
-                r.minimal.min, r.immediate.min, r.immediateCull.min, r.illumPerVertex.min,
-                r.minimalPerVertex.min, r.illumNoCull.min, r.illumNoCpu.min);
+    std::printf("  %s %.2f / %.2f / %.2f / %.2f / %.2f / %.2f / %.2f / %.2f", r.scene.c_str(),
+                r.illum.min, r.minimal.min, r.immediate.min, r.immediateCull.min,
+                r.illumPerVertex.min, r.minimalPerVertex.min, r.illumNoCull.min, r.illumNoCpu.min);
   std::printf("\ncovered pixels (illum / immediate):");
-  for (const Row& r : rows) std::printf("  %s %zu / %zu", r.scene.c_str(), r.coverIllum, r.coverImmediate);
+  for (const Row& r : rows)
+    std::printf("  %s %zu / %zu", r.scene.c_str(), r.coverIllum, r.coverImmediate);
   std::printf("\nreadback check, illum frames vs minimal frames (per pixel and per vertex): %s\n",
               allIdentical ? "all identical" : "MISMATCH");
   return allIdentical ? 0 : 1;

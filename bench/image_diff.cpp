@@ -23,7 +23,8 @@
 namespace {
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s A.png B.png [--tolerance N] [--diff OUT.png] [--json] [--list N]\n",
+  std::fprintf(stderr,
+               "usage: %s A.png B.png [--tolerance N] [--diff OUT.png] [--json] [--list N]\n",
                argv0);
   return 2;
 }
@@ -57,8 +58,8 @@ int main(int argc, char** argv) {
   try {
     const illum::Image8 A = illum::readImage8(a), B = illum::readImage8(b);
     if (A.width != B.width || A.height != B.height) {
-      std::fprintf(stderr, "image_diff: sizes differ: %dx%d vs %dx%d\n", A.width, A.height,
-                   B.width, B.height);
+      std::fprintf(stderr, "image_diff: sizes differ: %dx%d vs %dx%d\n", A.width, A.height, B.width,
+                   B.height);
       return 1;
     }
     const std::size_t n = static_cast<std::size_t>(A.width) * A.height;
@@ -78,29 +79,34 @@ int main(int argc, char** argv) {
         D.rgb[3 * p + c] = static_cast<std::uint8_t>(std::min(255, 16 * d));
       }
       maxDiff = std::max(maxDiff, m);
-      if (m <= tolerance) ++within;
-      else if (list > 0) worst.emplace_back(m, p);
+      if (m <= tolerance)
+        ++within;
+      else if (list > 0)
+        worst.emplace_back(m, p);
       ++bins[m == 0 ? 0 : m == 1 ? 1 : m == 2 ? 2 : m <= 8 ? 3 : m <= 32 ? 4 : 5];
     }
     const double fraction = n ? double(within) / double(n) : 1.0;
     const double mean = n ? sumAbs / (3.0 * double(n)) : 0.0;
     if (json) {
-      std::printf("{\"pixels\": %zu, \"tolerance\": %d, \"within\": %zu, \"fraction\": %.6f, "
-                  "\"max\": %d, \"mean_abs\": %.6f, \"hist\": {\"0\": %zu, \"1\": %zu, "
-                  "\"2\": %zu, \"3-8\": %zu, \"9-32\": %zu, \">32\": %zu}}\n",
-                  n, tolerance, within, fraction, maxDiff, mean, bins[0], bins[1], bins[2],
-                  bins[3], bins[4], bins[5]);
+      std::printf(
+          "{\"pixels\": %zu, \"tolerance\": %d, \"within\": %zu, \"fraction\": %.6f, "
+          "\"max\": %d, \"mean_abs\": %.6f, \"hist\": {\"0\": %zu, \"1\": %zu, "
+          "\"2\": %zu, \"3-8\": %zu, \"9-32\": %zu, \">32\": %zu}}\n",
+          n, tolerance, within, fraction, maxDiff, mean, bins[0], bins[1], bins[2], bins[3],
+          bins[4], bins[5]);
     } else {
-      std::printf("%zu pixels, %.4f%% within %d/255, max difference %d/255, mean |diff| %.4f\n",
-                  n, 100.0 * fraction, tolerance, maxDiff, mean);
-      std::printf("per-pixel max difference: 0: %zu, 1: %zu, 2: %zu, 3-8: %zu, 9-32: %zu, "
-                  ">32: %zu\n",
-                  bins[0], bins[1], bins[2], bins[3], bins[4], bins[5]);
+      std::printf("%zu pixels, %.4f%% within %d/255, max difference %d/255, mean |diff| %.4f\n", n,
+                  100.0 * fraction, tolerance, maxDiff, mean);
+      std::printf(
+          "per-pixel max difference: 0: %zu, 1: %zu, 2: %zu, 3-8: %zu, 9-32: %zu, "
+          ">32: %zu\n",
+          bins[0], bins[1], bins[2], bins[3], bins[4], bins[5]);
     }
     if (list > 0) {
       std::stable_sort(worst.begin(), worst.end(),
                        [](const auto& x, const auto& y) { return x.first > y.first; });
-      if (worst.size() > static_cast<std::size_t>(list)) worst.resize(static_cast<std::size_t>(list));
+      if (worst.size() > static_cast<std::size_t>(list))
+        worst.resize(static_cast<std::size_t>(list));
       const auto rgb = [](const illum::Image8& I, int x, int y) {
         if (x < 0 || y < 0 || x >= I.width || y >= I.height) return std::string("-");
         const std::uint8_t* c = I.at(x, y);

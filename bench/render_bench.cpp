@@ -18,11 +18,11 @@
 #include <string>
 
 #include "gl/mesh_topology.h"
+#include "gl/screen_culling.h"
 #include "illum/cpu/render.h"
+#include "illum/io/scene_files.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
-#include "illum/io/scene_files.h"
-#include "gl/screen_culling.h"
 
 namespace {
 
@@ -80,9 +80,9 @@ void BM_Render(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(img.pixels.data());
   }
   state.counters["triangles"] = static_cast<double>(triangles(s));
-  state.counters["Mrays/s"] = benchmark::Counter(
-      double(kWidth) * kHeight * 1e-6 * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate);
+  state.counters["Mrays/s"] =
+      benchmark::Counter(double(kWidth) * kHeight * 1e-6 * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
 }
 
 void BM_BoundsSolid(benchmark::State& state, const std::string& name) {
@@ -90,7 +90,8 @@ void BM_BoundsSolid(benchmark::State& state, const std::string& name) {
   bool solid = false;
   for (auto _ : state)
     for (const illum::Object& o : s.objects)
-      if (o.kind == illum::Object::Kind::Mesh) benchmark::DoNotOptimize(solid = illum::boundsSolid(o.mesh));
+      if (o.kind == illum::Object::Kind::Mesh)
+        benchmark::DoNotOptimize(solid = illum::boundsSolid(o.mesh));
   if (!solid) state.SkipWithError("the bench mesh should bound a solid");
   state.counters["Mtri/s"] = benchmark::Counter(
       static_cast<double>(triangles(s)) * 1e-6 * static_cast<double>(state.iterations()),
@@ -112,7 +113,9 @@ void BM_CullTriangles(benchmark::State& state, const std::string& name) {
   illum::ScreenCullScratch scratch;
   std::vector<glm::uvec3> kept(mesh->triangles.size());
   std::size_t n = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(n = illum::cullTriangles(mesh->positions, mesh->triangles, o, scratch, kept.data()));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        n = illum::cullTriangles(mesh->positions, mesh->triangles, o, scratch, kept.data()));
   state.counters["kept"] = static_cast<double>(n);
   state.counters["Mtri/s"] = benchmark::Counter(
       static_cast<double>(mesh->triangles.size()) * 1e-6 * static_cast<double>(state.iterations()),
@@ -122,18 +125,24 @@ void BM_CullTriangles(benchmark::State& state, const std::string& name) {
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_LoadScene, mesh1m, std::string("mesh1m"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_BvhBuild, mesh1m, std::string("mesh1m"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, shine, std::string("shine"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, mesh1m, std::string("mesh1m"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_CAPTURE(BM_BoundsSolid, mesh1m, std::string("mesh1m"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_CAPTURE(BM_CullTriangles, mesh1m, std::string("mesh1m"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

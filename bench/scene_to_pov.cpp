@@ -69,10 +69,10 @@
 #include <string>
 
 #include "illum/error.h"
+#include "illum/io/scene_files.h"
 #include "illum/mesh.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
-#include "illum/io/scene_files.h"
 
 namespace {
 
@@ -113,10 +113,11 @@ void finish(std::FILE* f, const illum::Material& m, illum::Model model, bool sha
     std::fprintf(f, "  texture {\n    pigment { color rgbt <%.9g, %.9g, %.9g, %.9g> }\n", col[0],
                  col[1], col[2], kt);
   else
-    std::fprintf(f, "  texture {\n    pigment { color rgb <%.9g, %.9g, %.9g> }\n", col[0],
-                 col[1], col[2]);
-  std::fprintf(f, "    finish {\n      ambient %.9g\n      emission 0\n      diffuse %.9g\n"
-                  "      brilliance 1\n",
+    std::fprintf(f, "  texture {\n    pigment { color rgb <%.9g, %.9g, %.9g> }\n", col[0], col[1],
+                 col[2]);
+  std::fprintf(f,
+               "    finish {\n      ambient %.9g\n      emission 0\n      diffuse %.9g\n"
+               "      brilliance 1\n",
                undo * m.ambi, undo * m.diff);
   const double spec = m.spec, shine = m.shine;  // POV-Ray does not scale highlights by 1 − kt
   switch (model) {
@@ -145,8 +146,9 @@ void finish(std::FILE* f, const illum::Material& m, illum::Model model, bool sha
     // Constant mirror reflection: kr × the colour seen along the mirror direction, added to
     // the local colour, untinted, whatever the angle.
     const double kr = m.reflection;
-    std::fprintf(f, "      reflection { rgb <%.9g, %.9g, %.9g> fresnel off falloff 1 exponent 1 "
-                    "metallic 0 }  // no conserve_energy\n",
+    std::fprintf(f,
+                 "      reflection { rgb <%.9g, %.9g, %.9g> fresnel off falloff 1 exponent 1 "
+                 "metallic 0 }  // no conserve_energy\n",
                  kr, kr, kr);
   } else {
     std::fprintf(f, "      reflection 0\n");
@@ -160,8 +162,9 @@ void finish(std::FILE* f, const illum::Material& m, illum::Model model, bool sha
 // The body of an object that only casts shadows: invisible to camera and refracted rays
 // (no_image) and to mirrors (no_reflection). illum's transparent objects cast full shadows.
 void shadowTwin(std::FILE* f) {
-  std::fprintf(f, "  texture { pigment { color rgb 0 } finish { ambient 0 diffuse 0 } }\n"
-                  "  no_image\n  no_reflection\n");
+  std::fprintf(f,
+               "  texture { pigment { color rgb 0 } finish { ambient 0 diffuse 0 } }\n"
+               "  no_image\n  no_reflection\n");
 }
 
 void writeMesh(std::FILE* f, const illum::Object& obj, illum::Model model, bool shadows,
@@ -183,8 +186,10 @@ void writeMesh(std::FILE* f, const illum::Object& obj, illum::Model model, bool 
   std::fprintf(f, "\n  }\n  face_indices {\n    %zu", world.triangles.size());
   for (const glm::uvec3& t : world.triangles) std::fprintf(f, ",\n    <%u, %u, %u>", t.x, t.y, t.z);
   std::fprintf(f, "\n  }\n");
-  if (twin) shadowTwin(f);
-  else finish(f, obj.material, model, shadows);
+  if (twin)
+    shadowTwin(f);
+  else
+    finish(f, obj.material, model, shadows);
   std::fprintf(f, "}\n");
 }
 
@@ -204,10 +209,13 @@ void writeSphere(std::FILE* f, const illum::Object& obj, illum::Model model, boo
     std::fputs("sphere {\n  <0, 0, 0>, 1\n  matrix <", f);
     for (int c4 = 0; c4 < 4; ++c4)
       for (int r3 = 0; r3 < 3; ++r3)
-        std::fprintf(f, "%.9g%s", static_cast<double>(M[c4][r3]), c4 == 3 && r3 == 2 ? ">\n" : ", ");
+        std::fprintf(f, "%.9g%s", static_cast<double>(M[c4][r3]),
+                     c4 == 3 && r3 == 2 ? ">\n" : ", ");
   }
-  if (twin) shadowTwin(f);
-  else finish(f, obj.material, model, shadows);
+  if (twin)
+    shadowTwin(f);
+  else
+    finish(f, obj.material, model, shadows);
   std::fprintf(f, "}\n");
 }
 
@@ -243,8 +251,9 @@ int main(int argc, char** argv) {
   try {
     const illum::Scene scene = illum::loadScene(in);
     if (scene.model == illum::Model::OpenGL)
-      throw illum::InputError(in + ": the \"opengl\" model (infinite viewer, per-light ambient) "
-                                   "has no POV-Ray equivalent");
+      throw illum::InputError(in +
+                              ": the \"opengl\" model (infinite viewer, per-light ambient) "
+                              "has no POV-Ray equivalent");
     for (const illum::Object& o : scene.objects) {
       const illum::Material& m = o.material;
       if (m.fresnel && m.transparency > 0.0f)
@@ -324,8 +333,10 @@ int main(int argc, char** argv) {
 
     std::size_t spheres = 0, triangles = 0;
     for (const illum::Object& o : scene.objects) {
-      if (o.kind == illum::Object::Kind::Sphere) ++spheres;
-      else triangles += o.mesh.triangleCount();
+      if (o.kind == illum::Object::Kind::Sphere)
+        ++spheres;
+      else
+        triangles += o.mesh.triangleCount();
       // A transparent object casting shadows is written twice: the visible, transparent
       // one (no_shadow) and its opaque, invisible twin that casts illum's full shadow.
       const int copies = scene.raytrace.shadows && o.material.transparency > 0.0f ? 2 : 1;
@@ -337,8 +348,7 @@ int main(int argc, char** argv) {
       }
       std::fputc('\n', f);
     }
-    if (std::fflush(f) != 0 || std::ferror(f))
-      throw illum::InputError(out + ": write failed");
+    if (std::fflush(f) != 0 || std::ferror(f)) throw illum::InputError(out + ": write failed");
     std::printf("%s -> %s: %zu objects, %zu spheres, %zu triangles\n", in.c_str(), out.c_str(),
                 scene.objects.size(), spheres, triangles);
   } catch (const std::exception& e) {

@@ -1,9 +1,9 @@
 // Refraction: local + kt × (colour seen along the refracted direction), Snell's law with
 // ior 1.5, total internal reflection inside, Schlick's Fresnel weighting switched on. A
 // glass ball in front of a checker of coloured spheres: the view through it is inverted.
-#include <illum/primitives.h>
 #include <illum/cpu/render.h>
 #include <illum/io/image_file.h>
+#include <illum/primitives.h>
 
 int main() {
   illum::Scene scene;
@@ -16,7 +16,8 @@ int main() {
   glass.transparency = 0.95f;
   glass.ior = 1.5f;
   glass.fresnel = true;
-  scene.objects.push_back(illum::Object::meshObject(illum::makePlane(20, 1), {{0.6f, 0.6f, 0.6f}, 0.2f, 0.7f, 0.0f, 0.2f}));
+  scene.objects.push_back(illum::Object::meshObject(illum::makePlane(20, 1),
+                                                    {{0.6f, 0.6f, 0.6f}, 0.2f, 0.7f, 0.0f, 0.2f}));
   scene.objects.push_back(illum::Object::sphere({0, -2, 1}, 1, glass));
   const glm::vec3 colors[3] = {{0.9f, 0.15f, 0.1f}, {0.1f, 0.7f, 0.2f}, {0.1f, 0.3f, 0.9f}};
   for (int i = 0; i < 3; ++i)

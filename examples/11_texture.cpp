@@ -1,9 +1,9 @@
 // Textures: the object's colour Col^Ω read from an image (PNG/JPEG) or a procedural checker
 // at the point's uv coordinates, then lit by the same model.
-#include <illum/primitives.h>
 #include <illum/cpu/render.h>
-#include <illum/transform.h>
 #include <illum/io/image_file.h>
+#include <illum/primitives.h>
+#include <illum/transform.h>
 
 int main() {
   illum::Scene scene;
@@ -18,8 +18,8 @@ int main() {
   scene.objects.push_back(illum::Object::meshObject(illum::makePlane(10, 1), floor));
   illum::Material bricks({1, 1, 1}, 0.15f, 0.75f, 0.1f, 0.3f);
   bricks.texture = illum::loadImageTexture(ILLUM_DATA_DIR "/textures/bricks.png");  // an image
-  scene.objects.push_back(illum::Object::meshObject(
-      illum::makePlane(3, 1), bricks,
-      illum::translation({0, 1, 1.5f}) * illum::rotation(90, {1, 0, 0})));
+  scene.objects.push_back(
+      illum::Object::meshObject(illum::makePlane(3, 1), bricks,
+                                illum::translation({0, 1, 1.5f}) * illum::rotation(90, {1, 0, 0})));
   illum::writePng(illum::to8bit(illum::render(scene, {400, 300})), "11_texture.png");
 }

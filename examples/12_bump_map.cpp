@@ -10,8 +10,8 @@ int main() {
   scene.lights[0].position = {3, -5, 5};
   illum::Material waves({0.3f, 0.6f, 0.9f}, 0.1f, 0.6f, 0.6f, 0.85f);
   waves.bump.kind = illum::Texture::Kind::Waves;
-  waves.bump.scale = 12;      // waves per unit of uv
-  waves.bumpScale = 0.004f;   // height per unit of uv
+  waves.bump.scale = 12;     // waves per unit of uv
+  waves.bumpScale = 0.004f;  // height per unit of uv
   illum::Material bricks({0.8f, 0.5f, 0.3f}, 0.1f, 0.6f, 0.4f, 0.7f);
   bricks.bump = illum::loadImageTexture(ILLUM_DATA_DIR "/textures/bricks-height.png");
   bricks.bumpScale = 0.005f;

@@ -49,9 +49,12 @@ set(ILLUM_GL_TEST_PROPERTIES TIMEOUT 300)
 if(ILLUM_SANITIZE)
   list(APPEND ILLUM_GL_TEST_PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
-gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
-gtest_discover_tests(g3x_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
-gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
+# A GoogleTest test that calls GTEST_SKIP (a package missing here) is reported as skipped.
+set(ILLUM_GTEST_SKIP SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+gtest_discover_tests(illum_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ILLUM_GTEST_SKIP})
+gtest_discover_tests(g3x_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ILLUM_GTEST_SKIP})
+gtest_discover_tests(illum_gl_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ${ILLUM_GL_TEST_PROPERTIES} ${ILLUM_GTEST_SKIP})
 
 # illum_cli_test(script gl|nogl [timeout]): tests/cli/<script>.sh as the ctest cli.<script>;
 # `gl` for the scripts whose processes create GL contexts (ILLUM_GL_TEST_PROPERTIES).
@@ -103,6 +106,11 @@ add_test(NAME portable.core_builds_for_wasm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/portable/build_core_wasm.sh
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-tmp/portable-wasm)
 set_tests_properties(portable.core_builds_for_wasm PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# Every C/C++ source formatted by .clang-format (make format fixes it).
+add_test(NAME format.clang_format
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format.clang_format PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # Fuzzing: the regression replays of tests/fuzz/regressions/ (one ctest per harness) and, with
 # -DILLUM_FUZZ=ON (`make fuzz`), the libFuzzer harnesses. See tests/fuzz/README.md.

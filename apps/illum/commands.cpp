@@ -9,17 +9,17 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "illum/error.h"
 #include "illum/cpu/figures.h"
+#include "illum/cpu/render.h"
+#include "illum/error.h"
 #include "illum/gl/context.h"
 #include "illum/gl/headless.h"
 #include "illum/gl/renderer.h"
 #include "illum/image.h"
-#include "illum/io/output_file.h"
-#include "illum/scene_file.h"
-#include "illum/cpu/render.h"
 #include "illum/io/image_file.h"
+#include "illum/io/output_file.h"
 #include "illum/io/scene_files.h"
+#include "illum/scene_file.h"
 
 namespace illum::app {
 namespace {
@@ -79,8 +79,10 @@ void save(const Image& img, const ImageArgs& a) {
 void checkOutputIsNotInput(const ImageArgs& a, const std::vector<std::string>& inputs) {
   for (const std::string& in : inputs)
     if (sameFile(a.output, in))
-      throw UsageError("-o " + a.output + " is " + (in == inputs.front() ? "the scene file" : "a file the scene reads (" + in + ")") +
-                       " itself; choose another output name");
+      throw UsageError(
+          "-o " + a.output + " is " +
+          (in == inputs.front() ? "the scene file" : "a file the scene reads (" + in + ")") +
+          " itself; choose another output name");
 }
 
 Scene load(const std::string& path, const ImageArgs& a) {
@@ -137,16 +139,21 @@ int render(const std::string& scenePath, const ImageArgs& args) {
     const bool gl = args.renderer == "gl";
     const gl::Shading shading = gl::parseShading(args.shading);
     if (!gl && shading != gl::Shading::PerPixel)
-      throw UsageError("--shading per-vertex needs --renderer gl (the CPU renderer shades per pixel)");
+      throw UsageError(
+          "--shading per-vertex needs --renderer gl (the CPU renderer shades per pixel)");
     if (gl && o.samples && *o.samples > 1)
-      throw UsageError("--spp needs the CPU renderer (the OpenGL renderer draws one sample per pixel)");
+      throw UsageError(
+          "--spp needs the CPU renderer (the OpenGL renderer draws one sample per pixel)");
     // OpenGL draws the whole picture at once: RGBA and depth in GL, floats and bytes here.
     if (gl) checkMemory(args, 23.0, "an OpenGL picture");
     const Scene scene = load(scenePath, args);
     if (gl && !args.quiet)
-      for (const std::string& note : gl::glOmissions(scene)) std::fprintf(stderr, "illum: note: %s\n", note.c_str());
-    if (gl) save(gl::renderGl(scene, o, shading), args);  // one picture: a context for it
-    else renderStreaming(scene, o, args);
+      for (const std::string& note : gl::glOmissions(scene))
+        std::fprintf(stderr, "illum: note: %s\n", note.c_str());
+    if (gl)
+      save(gl::renderGl(scene, o, shading), args);  // one picture: a context for it
+    else
+      renderStreaming(scene, o, args);
   });
 }
 

@@ -16,11 +16,11 @@ struct ImageArgs {
   int width = 800;
   int height = 600;
   bool widthSet = false, heightSet = false;
-  std::string model;       ///< empty: the scene's own
+  std::string model;  ///< empty: the scene's own
   std::string components = "all";
   bool srgb = false;
   bool quiet = false;
-  std::string renderer = "cpu";  ///< cpu (alias rt) or gl
+  std::string renderer = "cpu";       ///< cpu (alias rt) or gl
   std::string shading = "per-pixel";  ///< gl only: per-pixel or per-vertex
   int spp = 0;                        ///< samples per pixel; 0: the scene's
   long long maxInputMiB = 256;        ///< largest scene file read (MiB)

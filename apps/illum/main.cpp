@@ -10,8 +10,8 @@
 
 #include "commands.h"
 #include "illum/error.h"
-#include "illum/model.h"
 #include "illum/io/output_file.h"
+#include "illum/model.h"
 #include "viewer/viewer.h"
 
 namespace {
@@ -37,9 +37,11 @@ CLI::Validator illumCheck(Parse parse, const char* name) {
 // Options shared by the picture-making commands.
 void addImageOptions(CLI::App* cmd, illum::app::ImageArgs& a, bool withModel, int w, int h) {
   cmd->add_option("-o,--output", a.output, "output PNG file (- for standard output)")->required();
-  cmd->add_option("--width", a.width, "image width in pixels, 1 to 32768 (default " + std::to_string(w) + ")")
+  cmd->add_option("--width", a.width,
+                  "image width in pixels, 1 to 32768 (default " + std::to_string(w) + ")")
       ->check(CLI::Range(1, 32768));
-  cmd->add_option("--height", a.height, "image height in pixels, 1 to 32768 (default " + std::to_string(h) + ")")
+  cmd->add_option("--height", a.height,
+                  "image height in pixels, 1 to 32768 (default " + std::to_string(h) + ")")
       ->check(CLI::Range(1, 32768));
   if (withModel) {
     cmd->add_option("--model", a.model,
@@ -56,40 +58,47 @@ void addImageOptions(CLI::App* cmd, illum::app::ImageArgs& a, bool withModel, in
                   "memory a picture may take, in MiB (default 4096); the CPU renderer streams "
                   "large pictures to the file in bands and needs little")
       ->check(CLI::Range(16, 1 << 24));
-  cmd->add_flag("--srgb", a.srgb, "encode the output with the sRGB curve (default off: values as computed)");
+  cmd->add_flag("--srgb", a.srgb,
+                "encode the output with the sRGB curve (default off: values as computed)");
   cmd->add_flag("-q,--quiet", a.quiet, "no progress bar or messages");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"illum: the classic illumination models (ambient, diffuse, specular) rendered "
-               "exactly as the course defines them.\nExit codes: 0 success, 1 bad input or a "
-               "failure of the system (no OpenGL, out of memory, a file that cannot be written), "
-               "2 bad usage, 3 internal error (a bug in illum), 130 interrupted."};
+  CLI::App app{
+      "illum: the classic illumination models (ambient, diffuse, specular) rendered "
+      "exactly as the course defines them.\nExit codes: 0 success, 1 bad input or a "
+      "failure of the system (no OpenGL, out of memory, a file that cannot be written), "
+      "2 bad usage, 3 internal error (a bug in illum), 130 interrupted."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "illum 0.1.0");
 
   illum::app::ImageArgs renderArgs, figureArgs, decomposeArgs;
   std::string scene, figureName, decomposeScene;
 
-  CLI::App* render = app.add_subcommand("render", "render a scene file to a PNG with the CPU renderer");
+  CLI::App* render =
+      app.add_subcommand("render", "render a scene file to a PNG with the CPU renderer");
   render->add_option("scene", scene, "scene file (JSON, see docs/scene-format.md)")->required();
   addImageOptions(render, renderArgs, true, 800, 600);
-  render->add_option("--renderer", renderArgs.renderer,
-                     "cpu (ray casting, the reference; default) or gl (OpenGL 3.3, headless "
-                     "through EGL: a GPU or Mesa's llvmpipe)")
+  render
+      ->add_option("--renderer", renderArgs.renderer,
+                   "cpu (ray casting, the reference; default) or gl (OpenGL 3.3, headless "
+                   "through EGL: a GPU or Mesa's llvmpipe)")
       ->check(CLI::IsMember({"cpu", "rt", "gl"}));
-  render->add_option("--spp", renderArgs.spp,
-                     "samples per pixel, 1 to 65536, stratified and jittered, deterministic for a "
-                     "given raytrace.seed (default: the scene's raytrace.samples, 1: pixel centres)")
+  render
+      ->add_option("--spp", renderArgs.spp,
+                   "samples per pixel, 1 to 65536, stratified and jittered, deterministic for a "
+                   "given raytrace.seed (default: the scene's raytrace.samples, 1: pixel centres)")
       ->check(CLI::Range(1, 65536));
-  render->add_option("--shading", renderArgs.shading,
-                     "with --renderer gl: per-pixel (default) or per-vertex (Gouraud, as "
-                     "fixed-function OpenGL and libg3x)")
+  render
+      ->add_option("--shading", renderArgs.shading,
+                   "with --renderer gl: per-pixel (default) or per-vertex (Gouraud, as "
+                   "fixed-function OpenGL and libg3x)")
       ->check(CLI::IsMember({"per-pixel", "per-vertex"}));
 
-  CLI::App* figure = app.add_subcommand("figure", "reproduce a figure of the course: shine (the four "
+  CLI::App* figure = app.add_subcommand("figure",
+                                        "reproduce a figure of the course: shine (the four "
                                         "spheres of shine 0.2, 0.5, 0.8, 0.99) or falloff (the "
                                         "highlight's falloff plotted against the angle)");
   figure->add_option("name", figureName, "shine or falloff")->required();
@@ -101,12 +110,15 @@ int main(int argc, char** argv) {
   addImageOptions(decompose, decomposeArgs, true, 400, 300);
 
   illum::viewer::ViewerOptions viewArgs;
-  CLI::App* view = app.add_subcommand("view", "open a scene in the interactive viewer (OpenGL, "
+  CLI::App* view = app.add_subcommand("view",
+                                      "open a scene in the interactive viewer (OpenGL, "
                                       "libg3x's mouse and keys; ? in the window lists them)");
   view->add_option("scene", viewArgs.scenePath, "scene file (JSON)")->required();
-  view->add_option("--width", viewArgs.width, "width of the 3D view in pixels, 1 to 16384 (default 800)")
+  view->add_option("--width", viewArgs.width,
+                   "width of the 3D view in pixels, 1 to 16384 (default 800)")
       ->check(CLI::Range(1, 16384));
-  view->add_option("--height", viewArgs.height, "height of the 3D view in pixels, 1 to 16384 (default 600)")
+  view->add_option("--height", viewArgs.height,
+                   "height of the 3D view in pixels, 1 to 16384 (default 600)")
       ->check(CLI::Range(1, 16384));
   view->add_option("--frames", viewArgs.frames, "draw N frames, then exit (for scripts and tests)")
       ->check(CLI::Range(0, 1 << 30));
@@ -121,16 +133,19 @@ int main(int argc, char** argv) {
   // An unknown command names itself and lists the known ones (CLI11 would only say that a
   // subcommand is required).
   if (argc < 2) {
-    std::fprintf(stderr, "illum: a command is required: render, figure, decompose or view "
-                         "(illum --help)\n");
+    std::fprintf(stderr,
+                 "illum: a command is required: render, figure, decompose or view "
+                 "(illum --help)\n");
     return 2;
   }
   if (argv[1][0] != '-') {
     bool known = false;
     for (const std::string& c : kCommands) known = known || c == argv[1];
     if (!known) {
-      std::fprintf(stderr, "illum: unknown command \"%s\"; expected one of: render, figure, "
-                           "decompose, view (illum --help)\n", argv[1]);
+      std::fprintf(stderr,
+                   "illum: unknown command \"%s\"; expected one of: render, figure, "
+                   "decompose, view (illum --help)\n",
+                   argv[1]);
       return 2;
     }
   }

@@ -12,11 +12,14 @@
 namespace illum::viewer {
 namespace {
 
-void vec3Text(const char* label, glm::vec3 v) { ImGui::Text("%s (%.3f, %.3f, %.3f)", label, v.x, v.y, v.z); }
+void vec3Text(const char* label, glm::vec3 v) {
+  ImGui::Text("%s (%.3f, %.3f, %.3f)", label, v.x, v.y, v.z);
+}
 
 void scenePanel(ViewState& s) {
   ImGui::Text("%s", s.scenePath.c_str());
-  ImGui::TextDisabled("%.1f ms a frame (%.0f fps)", s.frameMs, s.frameMs > 0 ? 1000.0f / s.frameMs : 0.0f);
+  ImGui::TextDisabled("%.1f ms a frame (%.0f fps)", s.frameMs,
+                      s.frameMs > 0 ? 1000.0f / s.frameMs : 0.0f);
   ImGui::TextDisabled("%zu triangles in %d mesh%s, %d drawn as solids", s.triangles, s.meshes,
                       s.meshes == 1 ? "" : "es", s.culledMeshes);
   if (ImGui::IsItemHovered())
@@ -24,15 +27,18 @@ void scenePanel(ViewState& s) {
   if (s.submittedTriangles < s.triangles) {
     ImGui::TextDisabled("%zu triangles handed to OpenGL", s.submittedTriangles);
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("on a software rasteriser, large meshes are culled on the CPU first: the triangles "
-                        "off screen, between pixel centres or facing away give no pixel (same pixels)");
+      ImGui::SetTooltip(
+          "on a software rasteriser, large meshes are culled on the CPU first: the triangles "
+          "off screen, between pixel centres or facing away give no pixel (same pixels)");
   }
-  if (!s.loadError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "reload failed: %s", s.loadError.c_str());
+  if (!s.loadError.empty())
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "reload failed: %s", s.loadError.c_str());
   if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
   int model = static_cast<int>(s.draw.model.value_or(s.scene.model));
   const char* models[] = {"course", "opengl", "phong", "blinn-phong"};
   if (ImGui::Combo("model", &model, models, 4)) s.draw.model = static_cast<Model>(model);
-  bool a = s.draw.components & Ambient, d = s.draw.components & Diffuse, sp = s.draw.components & Specular;
+  bool a = s.draw.components & Ambient, d = s.draw.components & Diffuse,
+       sp = s.draw.components & Specular;
   ImGui::Checkbox("ambient", &a);
   ImGui::SameLine();
   ImGui::Checkbox("diffuse", &d);
@@ -78,8 +84,12 @@ void objectsPanel(ViewState& s) {
   // The live falloff of this material's highlight, (−u·w_r)^(1/(1−shine)) over 0..90°.
   float curve[91];
   for (int deg = 0; deg <= 90; ++deg)
-    curve[deg] = glsl::illum_course_highlight(std::cos(glm::radians(static_cast<float>(deg))), m.shine);
-  const std::string label = "exponent " + (m.shine < 1.0f ? std::to_string(glsl::illum_course_exponent(m.shine)).substr(0, 6) : std::string("inf"));
+    curve[deg] =
+        glsl::illum_course_highlight(std::cos(glm::radians(static_cast<float>(deg))), m.shine);
+  const std::string label =
+      "exponent " + (m.shine < 1.0f
+                         ? std::to_string(glsl::illum_course_exponent(m.shine)).substr(0, 6)
+                         : std::string("inf"));
   ImGui::PlotLines("falloff\n0..90 deg", curve, 91, 0, label.c_str(), 0.0f, 1.0f, ImVec2(0, 80));
 }
 
@@ -87,7 +97,8 @@ void lightsPanel(ViewState& s) {
   for (int i = 0; i < static_cast<int>(s.scene.lights.size()); ++i) {
     ImGui::PushID(i);
     PointLight& L = s.scene.lights[i];
-    if (ImGui::RadioButton(("light " + std::to_string(i)).c_str(), s.selectedLight == i)) s.selectedLight = i;
+    if (ImGui::RadioButton(("light " + std::to_string(i)).c_str(), s.selectedLight == i))
+      s.selectedLight = i;
     ImGui::DragFloat3("position", &L.position.x, 0.05f);
     float dist = glm::length(L.position);
     float theta = std::atan2(L.position.y, L.position.x);
@@ -96,7 +107,8 @@ void lightsPanel(ViewState& s) {
     changed |= ImGui::SliderAngle("phi", &phi, -90.0f, 90.0f);
     changed |= ImGui::DragFloat("dist", &dist, 0.05f, 0.0f, 1000.0f);
     if (changed)
-      L.position = dist * glm::vec3(std::cos(theta) * std::cos(phi), std::sin(theta) * std::cos(phi), std::sin(phi));
+      L.position = dist * glm::vec3(std::cos(theta) * std::cos(phi),
+                                    std::sin(theta) * std::cos(phi), std::sin(phi));
     ImGui::ColorEdit3("ambient", &L.ambient.x);
     ImGui::ColorEdit3("diffuse", &L.diffuse.x);
     ImGui::ColorEdit3("specular", &L.specular.x);
@@ -137,8 +149,10 @@ void probePanel(ViewState& s) {
 
 void drawPanels(ViewState& s, int windowWidth, int windowHeight) {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.viewWidth), 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(windowWidth - s.viewWidth), static_cast<float>(windowHeight)));
-  ImGui::Begin("illum", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::SetNextWindowSize(
+      ImVec2(static_cast<float>(windowWidth - s.viewWidth), static_cast<float>(windowHeight)));
+  ImGui::Begin("illum", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) scenePanel(s);
   if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) objectsPanel(s);
   if (ImGui::CollapsingHeader("Lights")) lightsPanel(s);
@@ -152,17 +166,18 @@ void drawHelp(ViewState& s) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.8f);
   ImGui::Begin("help", &s.showHelp, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
-  static const std::string keys = window::helpText(window::kViewer);  // from the table
+  static const std::string keys = window::helpText(window::kViewer);     // from the table
   ImGui::TextUnformatted(keys.c_str(), keys.c_str() + keys.size() - 1);  // without the last \n
   ImGui::Separator();
   const Camera& c = s.scene.camera;
-  ImGui::Text("camera (%.3f, %.3f, %.3f)  theta %.3f phi %.3f dist %.3f", c.position.x, c.position.y,
-              c.position.z, s.theta, s.phi, s.dist);
+  ImGui::Text("camera (%.3f, %.3f, %.3f)  theta %.3f phi %.3f dist %.3f", c.position.x,
+              c.position.y, c.position.z, s.theta, s.phi, s.dist);
   for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
     const glm::vec3 p = s.scene.lights[i].position;
     const float d = glm::length(p);
     ImGui::Text("light %zu (%.3f, %.3f, %.3f)  theta %.3f phi %.3f dist %.3f", i, p.x, p.y, p.z,
-                std::atan2(p.y, p.x), d > 0 ? std::asin(glm::clamp(p.z / d, -1.0f, 1.0f)) : 0.0f, d);
+                std::atan2(p.y, p.x), d > 0 ? std::asin(glm::clamp(p.z / d, -1.0f, 1.0f)) : 0.0f,
+                d);
   }
   ImGui::End();
 }

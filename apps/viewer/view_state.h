@@ -34,8 +34,8 @@ struct ViewState {
   int selectedObject = 0, selectedLight = 0;
   bool mouseMovesLight = false;  ///< libg3x's "mouse: cam | light" switch
   bool showHelp = false, showAxes = false, animate = false, showPanels = true;
-  bool showNormals = false;      ///< overlay arrows along the surfaces' normals
-  float lightSpin = 0.5f;        ///< radians per second about Z while animating
+  bool showNormals = false;  ///< overlay arrows along the surfaces' normals
+  float lightSpin = 0.5f;    ///< radians per second about Z while animating
 
   // Asked by Ctrl+p / Ctrl+j, written after the next frame is drawn (the mouse and the other
   // keys are the window loop's: illum/window/loop.h).

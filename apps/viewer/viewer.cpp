@@ -6,9 +6,9 @@
 #include <epoxy/gl.h>
 // GLFW after epoxy.
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -59,7 +59,8 @@ void snapshot(ViewState& s, const gl::Framebuffer& fb, const std::string& ext) {
 
 // Adds to the panel's status what the OpenGL picture leaves out of the scene (gl::glOmissions).
 void addOmissionNotes(ViewState& s) {
-  for (const std::string& note : gl::glOmissions(s.scene)) s.status += (s.status.empty() ? "note: " : "\nnote: ") + note;
+  for (const std::string& note : gl::glOmissions(s.scene))
+    s.status += (s.status.empty() ? "note: " : "\nnote: ") + note;
 }
 
 // Reloads the scene when its file changed on disk (checked twice a second). The user's
@@ -102,7 +103,8 @@ void addNormals(const Scene& scene, float length, gl::Overlay& ov) {
         for (int j = 1; j < 8; ++j) {
           const float t = 6.2831853f * i / 16, p = -1.5707963f + 3.1415926f * j / 8;
           const glm::vec3 n(std::cos(t) * std::cos(p), std::sin(t) * std::cos(p), std::sin(p));
-          addArrow(ov, glm::vec3(o.worldFromObject * glm::vec4(n, 1.0f)), length * glm::normalize(nm * n), color);
+          addArrow(ov, glm::vec3(o.worldFromObject * glm::vec4(n, 1.0f)),
+                   length * glm::normalize(nm * n), color);
         }
       continue;
     }
@@ -121,7 +123,8 @@ void buildOverlay(const ViewState& s, gl::Overlay& ov) {
   if (s.showAxes) addAxes(ov, glm::vec3(0.0f), 1.0f);
   if (s.showNormals) addNormals(s.scene, 0.04f * s.dist, ov);
   if (s.mouseMovesLight || s.showAxes)
-    for (const PointLight& L : s.scene.lights) addPoint(ov, L.position, glm::vec3(1.0f, 1.0f, 0.3f));
+    for (const PointLight& L : s.scene.lights)
+      addPoint(ov, L.position, glm::vec3(1.0f, 1.0f, 0.3f));
   if (s.probe.active && !s.scene.lights.empty()) {
     const PickedPoint& p = s.probe.point;
     const PointLight& L = s.scene.lights[static_cast<std::size_t>(s.selectedLight)];
@@ -140,21 +143,23 @@ void buildOverlay(const ViewState& s, gl::Overlay& ov) {
 // The state at exit, for scripts and tests: {"camera": {...}, "lights": [...], ...}.
 void printState(const ViewState& s) {
   const Camera& c = s.scene.camera;
-  std::printf("{\"camera\": {\"theta\": %.6f, \"phi\": %.6f, \"dist\": %.6f, "
-              "\"position\": [%.6f, %.6f, %.6f], \"target\": [%.6f, %.6f, %.6f]},\n",
-              s.theta, s.phi, s.dist, c.position.x, c.position.y, c.position.z, c.target.x,
-              c.target.y, c.target.z);
+  std::printf(
+      "{\"camera\": {\"theta\": %.6f, \"phi\": %.6f, \"dist\": %.6f, "
+      "\"position\": [%.6f, %.6f, %.6f], \"target\": [%.6f, %.6f, %.6f]},\n",
+      s.theta, s.phi, s.dist, c.position.x, c.position.y, c.position.z, c.target.x, c.target.y,
+      c.target.z);
   std::printf(" \"lights\": [");
   for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
     const glm::vec3 p = s.scene.lights[i].position;
     std::printf("%s[%.6f, %.6f, %.6f]", i ? ", " : "", p.x, p.y, p.z);
   }
-  std::printf("],\n \"wireframe\": %s, \"axes\": %s, \"help\": %s, \"animate\": %s, "
-              "\"mouse_moves_light\": %s, \"probe\": %s,\n \"background\": [%.3f, %.3f, %.3f]}\n",
-              s.draw.wireframe ? "true" : "false", s.showAxes ? "true" : "false",
-              s.showHelp ? "true" : "false", s.animate ? "true" : "false",
-              s.mouseMovesLight ? "true" : "false", s.probe.active ? "true" : "false",
-              s.scene.background.r, s.scene.background.g, s.scene.background.b);
+  std::printf(
+      "],\n \"wireframe\": %s, \"axes\": %s, \"help\": %s, \"animate\": %s, "
+      "\"mouse_moves_light\": %s, \"probe\": %s,\n \"background\": [%.3f, %.3f, %.3f]}\n",
+      s.draw.wireframe ? "true" : "false", s.showAxes ? "true" : "false",
+      s.showHelp ? "true" : "false", s.animate ? "true" : "false",
+      s.mouseMovesLight ? "true" : "false", s.probe.active ? "true" : "false", s.scene.background.r,
+      s.scene.background.g, s.scene.background.b);
   std::fflush(stdout);
 }
 

@@ -24,17 +24,17 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "g3x_types.h"
-#include "g3x_geom.h"
-#include "g3x_transfo.h"
-#include "g3x_quaternions.h"
-#include "g3x_pnm.h"
-#include "g3x_colors.h"
-#include "g3x_tools.h"
-#include "g3x_material.h"
 #include "g3x_camlight.h"
+#include "g3x_colors.h"
 #include "g3x_control.h"
 #include "g3x_draw.h"
+#include "g3x_geom.h"
+#include "g3x_material.h"
+#include "g3x_pnm.h"
+#include "g3x_quaternions.h"
+#include "g3x_tools.h"
+#include "g3x_transfo.h"
+#include "g3x_types.h"
 #include "g3x_window.h"
 
 #ifdef __cplusplus

@@ -39,9 +39,10 @@ void g3x_SetCameraSpheric3(double theta, double phi, double dist);
    as three (the preprocessor splits at the braces' commas), hence the 4-argument form for 4,
    5 or 6 pieces. */
 #define G3X_CAMSPH_PICK_(_1, _2, _3, _4, _5, _6, name, ...) name
-#define g3x_SetCameraSpheric(...)                                                   \
-  G3X_CAMSPH_PICK_(__VA_ARGS__, g3x_SetCameraSpheric4, g3x_SetCameraSpheric4,       \
-                   g3x_SetCameraSpheric4, g3x_SetCameraSpheric3, , , )(__VA_ARGS__)
+#define g3x_SetCameraSpheric(...)                                             \
+  G3X_CAMSPH_PICK_(__VA_ARGS__, g3x_SetCameraSpheric4, g3x_SetCameraSpheric4, \
+                   g3x_SetCameraSpheric4, g3x_SetCameraSpheric3, , , )        \
+  (__VA_ARGS__)
 /* Places the camera at pos, aiming at tar (libg3x: dist = |pos|, φ = asin(z/dist)). */
 void g3x_SetCameraCartesian(G3Xpoint pos, G3Xpoint tar);
 void g3x_SetCameraTheta(double theta);

@@ -14,9 +14,11 @@ extern "C" {
 /* Scrollbars bound to a double or an int in [min, max] (horizontal: bottom strip; vertical:
    right strip); mf is libg3x's cursor exponent (value = min + cursor^mf·(max − min)). Return
    an id, or -1 on misuse (message on stderr). */
-int g3x_CreateScrollh_d(const char* name, double* prm, double min, double max, double mf, const char* info);
+int g3x_CreateScrollh_d(const char* name, double* prm, double min, double max, double mf,
+                        const char* info);
 int g3x_CreateScrollh_i(const char* name, int* prm, int min, int max, double mf, const char* info);
-int g3x_CreateScrollv_d(const char* name, double* prm, double min, double max, double mf, const char* info);
+int g3x_CreateScrollv_d(const char* name, double* prm, double min, double max, double mf,
+                        const char* info);
 int g3x_CreateScrollv_i(const char* name, int* prm, int min, int max, double mf, const char* info);
 /* An anonymous scrollbar: a cursor in [0, 1] starting at `init`, read with
    g3x_GetScrollCursor (6d declares the vertical one only; both exist here). */
@@ -83,7 +85,8 @@ G3Xpoint* g3x_GetClic(void);
 bool g3x_SetSpecialKeyAction(int key, void (*action)(void), const char* info);
 /* 6d: a parameter changed with the arrow keys: LEFT = min, RIGHT = max, UP/DOWN = ± step
    (mode '+') or × / ÷ step (mode '*'), kept in [min, max]; PAGE UP/DOWN select which. */
-bool g3x_SetControlParameter_d(double* p, const char* name, double step, double min, double max, char mode);
+bool g3x_SetControlParameter_d(double* p, const char* name, double step, double min, double max,
+                               char mode);
 bool g3x_SetControlParameter_i(int* p, const char* name, int step, int min, int max, char mode);
 /* Applies a special key to the selected control parameter (what the arrow keys do). */
 void g3x_ChangeControlParameter(int key);

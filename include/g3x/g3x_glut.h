@@ -64,13 +64,13 @@ extern void* glutBitmapTimesRoman24;
 extern void* glutBitmapHelvetica10;
 extern void* glutBitmapHelvetica12;
 extern void* glutBitmapHelvetica18;
-#define GLUT_BITMAP_9_BY_15 ((void *) &glutBitmap9By15)
-#define GLUT_BITMAP_8_BY_13 ((void *) &glutBitmap8By13)
-#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *) &glutBitmapTimesRoman10)
-#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *) &glutBitmapTimesRoman24)
-#define GLUT_BITMAP_HELVETICA_10 ((void *) &glutBitmapHelvetica10)
-#define GLUT_BITMAP_HELVETICA_12 ((void *) &glutBitmapHelvetica12)
-#define GLUT_BITMAP_HELVETICA_18 ((void *) &glutBitmapHelvetica18)
+#define GLUT_BITMAP_9_BY_15 ((void*)&glutBitmap9By15)
+#define GLUT_BITMAP_8_BY_13 ((void*)&glutBitmap8By13)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void*)&glutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void*)&glutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10 ((void*)&glutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12 ((void*)&glutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18 ((void*)&glutBitmapHelvetica18)
 
 /* No-ops: libg3x's window exists from g3x_MainStart and is redrawn every frame. */
 void glutInit(int* pargc, char** argv);

@@ -10,10 +10,12 @@
 extern "C" {
 #endif
 
-/* Names the window and sets its drawing area to w x h pixels; sets the camera and light defaults. */
+/* Names the window and sets its drawing area to w x h pixels; sets the camera and light defaults.
+ */
 void g3x_InitWindow(char* windname, int w, int h);
 /* The callbacks: init (once, after the window exists), ctrl (once, after init), evts (6e: each
-   frame before draw), draw (each frame), anim (the idle step, once SPACE starts it), exit (at quit). */
+   frame before draw), draw (each frame), anim (the idle step, once SPACE starts it), exit (at
+   quit). */
 void g3x_SetInitFunction(void (*f)(void));
 void g3x_SetCtrlFunction(void (*f)(void));
 void g3x_SetEvtsFunction(void (*f)(void));

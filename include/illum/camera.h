@@ -18,13 +18,12 @@ struct Camera {
   glm::vec3 position{5.0f, 5.0f, 5.0f};  ///< eye A
   glm::vec3 target{0.0f, 0.0f, 0.0f};    ///< aimed point
   glm::vec3 up{0.0f, 0.0f, 1.0f};        ///< up hint: +Z, or -Z when cos φ < 0
-  float fovy = 40.0f;   ///< vertical field of view in degrees
-  float near = 1.0f;    ///< near clipping distance (along the view axis)
-  float far = 100.0f;   ///< far clipping distance (along the view axis)
+  float fovy = 40.0f;                    ///< vertical field of view in degrees
+  float near = 1.0f;                     ///< near clipping distance (along the view axis)
+  float far = 100.0f;                    ///< far clipping distance (along the view axis)
 
   /// Camera at target + dist·(cosθ cosφ, sinθ cosφ, sinφ), up = (0,0,sign cos φ) (model.md §4).
-  static Camera spherical(float theta, float phi, float dist,
-                          glm::vec3 target = glm::vec3(0.0f));
+  static Camera spherical(float theta, float phi, float dist, glm::vec3 target = glm::vec3(0.0f));
   /// Moves the camera to the given spherical coordinates about its target.
   void setSpherical(float theta, float phi, float dist);
   /// θ of the position about the target, in (-π, π].
@@ -46,8 +45,7 @@ struct Camera {
   Ray rayThrough(float x, float y, int width, int height) const;
   /// Ray through the centre (i + 0.5, j + 0.5) of pixel column i, row j (row 0 at the top).
   Ray pixelRay(int i, int j, int width, int height) const {
-    return rayThrough(static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f, width,
-                      height);
+    return rayThrough(static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f, width, height);
   }
   /// Projects a world point to image coordinates in pixels (x right, y down); returns
   /// false if the point is behind the eye.

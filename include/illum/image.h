@@ -1,5 +1,6 @@
 #pragma once
-// Float RGB images and their 8-bit conversion (clamp, then round to nearest); files: io/image_file.h.
+// Float RGB images and their 8-bit conversion (clamp, then round to nearest); files:
+// io/image_file.h.
 
 #include <cstdint>
 #include <glm/vec3.hpp>

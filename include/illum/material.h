@@ -12,20 +12,20 @@ namespace illum {
 /// A surface material. Defaults are those of the scene format (docs/scene-format.md).
 struct Material {
   glm::vec3 color{1.0f, 0.0f, 0.0f};  ///< Col^Ω, the object's colour (default red, model.md §8)
-  float ambi = 0.1f;   ///< ambient coefficient in [0,1] (default 0.1)
-  float diff = 0.5f;   ///< diffuse (Lambert) coefficient in [0,1] (default 0.5)
-  float spec = 0.5f;   ///< specular coefficient in [0,1] (default 0.5)
-  float shine = 0.8f;  ///< shininess in [0,1]; course exponent 1/(1-shine) (default 0.8)
-  float alpha = 0.0f;  ///< libg3x's pseudo-transparency, 0 = opaque (default 0)
+  float ambi = 0.1f;                  ///< ambient coefficient in [0,1] (default 0.1)
+  float diff = 0.5f;                  ///< diffuse (Lambert) coefficient in [0,1] (default 0.5)
+  float spec = 0.5f;                  ///< specular coefficient in [0,1] (default 0.5)
+  float shine = 0.8f;         ///< shininess in [0,1]; course exponent 1/(1-shine) (default 0.8)
+  float alpha = 0.0f;         ///< libg3x's pseudo-transparency, 0 = opaque (default 0)
   float reflection = 0.0f;    ///< kr, mirror weight for the ray tracer (default 0)
   float transparency = 0.0f;  ///< kt, refraction weight for the ray tracer (default 0)
   float ior = 1.0f;           ///< index of refraction (default 1)
   bool fresnel = false;       ///< Schlick-weight kr and kt by the angle (default off)
   // Surface detail (ray tracer):
-  Texture texture;            ///< multiplies `color` at the point's uv (default none)
-  Texture bump;               ///< height field perturbing the normal (default none)
-  float bumpScale = 1.0f;     ///< height units per unit of uv (default 1)
-  Texture normalMap;          ///< tangent-space normals, RGB = (n + 1)/2 (default none)
+  Texture texture;         ///< multiplies `color` at the point's uv (default none)
+  Texture bump;            ///< height field perturbing the normal (default none)
+  float bumpScale = 1.0f;  ///< height units per unit of uv (default 1)
+  Texture normalMap;       ///< tangent-space normals, RGB = (n + 1)/2 (default none)
 
   /// True when the material has a texture, a bump or a normal map.
   bool hasDetail() const { return texture.present() || bump.present() || normalMap.present(); }

@@ -14,9 +14,9 @@ namespace illum {
 /// or empty.
 struct Mesh {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;    ///< unit per-vertex normals, or empty
-  std::vector<glm::vec2> uvs;        ///< per-vertex texture coordinates, or empty
-  std::vector<glm::uvec3> triangles; ///< counter-clockwise seen from the outside
+  std::vector<glm::vec3> normals;     ///< unit per-vertex normals, or empty
+  std::vector<glm::vec2> uvs;         ///< per-vertex texture coordinates, or empty
+  std::vector<glm::uvec3> triangles;  ///< counter-clockwise seen from the outside
 
   std::size_t triangleCount() const { return triangles.size(); }
   /// Fills `normals` with area-weighted vertex normals when they are missing.

@@ -12,10 +12,10 @@ namespace illum {
 struct OverlayItem {
   enum class Kind { Line, Arrow, Point, Axes };
   Kind kind = Kind::Line;
-  glm::vec3 from{0.0f};      ///< line/arrow start, point position, axes origin
-  glm::vec3 to{0.0f};        ///< line end, or arrow tip
-  glm::vec3 color{1.0f};     ///< flat colour (axes: x red, y green, z blue)
-  float length = 1.0f;       ///< axes length (default 1)
+  glm::vec3 from{0.0f};   ///< line/arrow start, point position, axes origin
+  glm::vec3 to{0.0f};     ///< line end, or arrow tip
+  glm::vec3 color{1.0f};  ///< flat colour (axes: x red, y green, z blue)
+  float length = 1.0f;    ///< axes length (default 1)
 };
 
 /// A vertex of expanded overlay geometry.
@@ -26,10 +26,10 @@ struct OverlayVertex {
 
 /// Overlays expanded into segments and points.
 struct OverlayGeometry {
-  std::vector<OverlayVertex> lines;   ///< two vertices per segment
+  std::vector<OverlayVertex> lines;  ///< two vertices per segment
   std::vector<OverlayVertex> points;
-  float pointSize = 6.0f;             ///< points are squares this many pixels wide (default 6)
-  bool onTop = false;                 ///< ignore the surfaces' depth (default: hidden by them)
+  float pointSize = 6.0f;  ///< points are squares this many pixels wide (default 6)
+  bool onTop = false;      ///< ignore the surfaces' depth (default: hidden by them)
 };
 
 /// Adds the segment a-b.

@@ -10,12 +10,12 @@ namespace illum {
 
 /// What to render and how.
 struct RenderOptions {
-  int width = 800;                   ///< image width in pixels (default 800)
-  int height = 600;                  ///< image height in pixels (default 600)
-  std::optional<Model> model;        ///< overrides the scene's model when set
-  int components = AllComponents;    ///< component mask (default all three)
-  std::optional<int> samples;        ///< samples per pixel; overrides raytrace.samples when set
-  bool progress = false;             ///< progress bar on stderr (a terminal only; default off)
+  int width = 800;                 ///< image width in pixels (default 800)
+  int height = 600;                ///< image height in pixels (default 600)
+  std::optional<Model> model;      ///< overrides the scene's model when set
+  int components = AllComponents;  ///< component mask (default all three)
+  std::optional<int> samples;      ///< samples per pixel; overrides raytrace.samples when set
+  bool progress = false;           ///< progress bar on stderr (a terminal only; default off)
   /// Polled by the CPU renderer before each tile of 16x16 pixels, from its worker threads at
   /// once: it must be thread-safe (read a std::atomic, never unguarded state). Once it returns
   /// true the render stops and throws Interrupted. Empty by default (never cancelled); the

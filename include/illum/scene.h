@@ -20,9 +20,9 @@ namespace illum {
 struct Object {
   enum class Kind { Sphere, Mesh };
   Kind kind = Kind::Sphere;
-  std::string name;                      ///< for messages and panels
-  glm::mat4 worldFromObject{1.0f};       ///< object placement
-  Mesh mesh;                             ///< object-space mesh (Kind::Mesh only)
+  std::string name;                 ///< for messages and panels
+  glm::mat4 worldFromObject{1.0f};  ///< object placement
+  Mesh mesh;                        ///< object-space mesh (Kind::Mesh only)
   Material material;
 
   /// An exact sphere of the given centre and radius.

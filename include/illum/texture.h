@@ -1,6 +1,6 @@
 #pragma once
-// Textures for the ray tracer: an image (read by io/image_file.h) or a procedural pattern, sampled at uv
-// coordinates. (0,0) is the image's bottom-left corner and uv repeat outside [0,1], as in
+// Textures for the ray tracer: an image (read by io/image_file.h) or a procedural pattern, sampled
+// at uv coordinates. (0,0) is the image's bottom-left corner and uv repeat outside [0,1], as in
 // OpenGL. Values are used as they are (no gamma), like every colour in illum.
 
 #include <glm/vec2.hpp>
@@ -21,9 +21,9 @@ struct Texture {
     Waves,    ///< the height sin(2π f u)·sin(2π f v) (bump maps), f = `scale`
   };
   Kind kind = Kind::None;
-  std::shared_ptr<const Image> image;  ///< Kind::Image: linear floats in [0,1]
-  std::string path;                    ///< where the image came from (messages)
-  float scale = 8.0f;                  ///< squares or waves per unit of uv (default 8)
+  std::shared_ptr<const Image> image;    ///< Kind::Image: linear floats in [0,1]
+  std::string path;                      ///< where the image came from (messages)
+  float scale = 8.0f;                    ///< squares or waves per unit of uv (default 8)
   glm::vec3 colorA{1.0f}, colorB{0.0f};  ///< the checker's two colours (default white, black)
 
   bool present() const { return kind != Kind::None; }

@@ -61,9 +61,15 @@ glm::mat4 Camera::viewFromWorld() const {
   glm::vec3 r, u, f;
   basis(r, u, f);
   glm::mat4 m(1.0f);
-  m[0][0] = r.x; m[1][0] = r.y; m[2][0] = r.z;
-  m[0][1] = u.x; m[1][1] = u.y; m[2][1] = u.z;
-  m[0][2] = -f.x; m[1][2] = -f.y; m[2][2] = -f.z;
+  m[0][0] = r.x;
+  m[1][0] = r.y;
+  m[2][0] = r.z;
+  m[0][1] = u.x;
+  m[1][1] = u.y;
+  m[2][1] = u.z;
+  m[0][2] = -f.x;
+  m[1][2] = -f.y;
+  m[2][2] = -f.z;
   m[3][0] = -glm::dot(r, position);
   m[3][1] = -glm::dot(u, position);
   m[3][2] = glm::dot(f, position);
@@ -82,8 +88,8 @@ Ray Camera::rayThrough(float x, float y, int width, int height) const {
   const double ndcY = 1.0 - 2.0 * y / height;
   const double tanHalf = std::tan(glm::radians(static_cast<double>(fovy)) * 0.5);
   const double aspect = static_cast<double>(width) / height;
-  const glm::vec3 d = f + static_cast<float>(ndcX * tanHalf * aspect) * r +
-                      static_cast<float>(ndcY * tanHalf) * u;
+  const glm::vec3 d =
+      f + static_cast<float>(ndcX * tanHalf * aspect) * r + static_cast<float>(ndcY * tanHalf) * u;
   return Ray{position, glm::normalize(d)};
 }
 

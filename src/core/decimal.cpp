@@ -40,7 +40,8 @@ std::string shortestDecimalPortable(double v) {
   // Scientific as to_chars writes it: d[.ddd]e±XX, at least two exponent digits.
   char expBuf[16];
   std::snprintf(expBuf, sizeof expBuf, "e%c%02d", exp10 < 0 ? '-' : '+', std::abs(exp10));
-  const std::string sci = digits.substr(0, 1) + (digits.size() > 1 ? "." + digits.substr(1) : "") + expBuf;
+  const std::string sci =
+      digits.substr(0, 1) + (digits.size() > 1 ? "." + digits.substr(1) : "") + expBuf;
   // Fixed: the same digits with the point moved (zeros added as needed).
   std::string fixed;
   const int n = static_cast<int>(digits.size());

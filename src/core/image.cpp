@@ -28,8 +28,7 @@ Image8 to8bit(const Image& img, bool srgb) {
   out.rgb.resize(img.pixels.size() * 3);
   for (std::size_t i = 0; i < img.pixels.size(); ++i) {
     const glm::vec3 c = img.pixels[i];
-    for (int k = 0; k < 3; ++k)
-      out.rgb[i * 3 + k] = toByte(srgb ? srgbEncode(c[k]) : c[k]);
+    for (int k = 0; k < 3; ++k) out.rgb[i * 3 + k] = toByte(srgb ? srgbEncode(c[k]) : c[k]);
   }
   return out;
 }

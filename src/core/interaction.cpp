@@ -34,7 +34,8 @@ void orbitLight(PointLight& light, float dx, float dy) {
   const float theta = std::atan2(p.y, p.x) + kMouseRadiansPerPixel * dx;
   float phi = dist > 0.0f ? std::asin(glm::clamp(p.z / dist, -1.0f, 1.0f)) : 0.0f;
   phi = glm::clamp(phi - kMouseRadiansPerPixel * dy, -1.5707f, 1.5707f);
-  light.position = dist * glm::vec3(std::cos(theta) * std::cos(phi), std::sin(theta) * std::cos(phi), std::sin(phi));
+  light.position = dist * glm::vec3(std::cos(theta) * std::cos(phi),
+                                    std::sin(theta) * std::cos(phi), std::sin(phi));
 }
 
 void wheelLight(PointLight& light, double steps) {

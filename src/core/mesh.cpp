@@ -15,7 +15,8 @@ void Mesh::computeNormalsIfMissing() {
   normals.assign(positions.size(), glm::vec3(0.0f));
   // Area-weighted: the cross product's length is twice the triangle's area.
   for (const glm::uvec3& t : triangles) {
-    const glm::vec3 n = glm::cross(positions[t.y] - positions[t.x], positions[t.z] - positions[t.x]);
+    const glm::vec3 n =
+        glm::cross(positions[t.y] - positions[t.x], positions[t.z] - positions[t.x]);
     normals[t.x] += n;
     normals[t.y] += n;
     normals[t.z] += n;
@@ -45,7 +46,8 @@ void Mesh::validate(const std::string& what) const {
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const glm::uvec3& t = triangles[i];
     if (t.x >= n || t.y >= n || t.z >= n)
-      throw InputError(what + ": triangle " + std::to_string(i) + " has a vertex index out of range");
+      throw InputError(what + ": triangle " + std::to_string(i) +
+                       " has a vertex index out of range");
   }
   for (const glm::vec3& p : positions)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))

@@ -36,10 +36,18 @@ OverlayGeometry overlayGeometry(const std::vector<OverlayItem>& items) {
   OverlayGeometry g;
   for (const OverlayItem& it : items) {
     switch (it.kind) {
-      case OverlayItem::Kind::Line: addLine(g, it.from, it.to, it.color); break;
-      case OverlayItem::Kind::Arrow: addArrow(g, it.from, it.to - it.from, it.color); break;
-      case OverlayItem::Kind::Point: addPoint(g, it.from, it.color); break;
-      case OverlayItem::Kind::Axes: addAxes(g, it.from, it.length); break;
+      case OverlayItem::Kind::Line:
+        addLine(g, it.from, it.to, it.color);
+        break;
+      case OverlayItem::Kind::Arrow:
+        addArrow(g, it.from, it.to - it.from, it.color);
+        break;
+      case OverlayItem::Kind::Point:
+        addPoint(g, it.from, it.color);
+        break;
+      case OverlayItem::Kind::Axes:
+        addAxes(g, it.from, it.length);
+        break;
     }
   }
   return g;

@@ -37,7 +37,7 @@ constexpr float kPi = 3.14159265358979323846f;
 // 1024 (6 faces of 1024 x 1024 quads), so that a typo cannot exhaust the memory.
 constexpr int kMaxRoundResolution = 4096;
 constexpr int kMaxGridResolution = 1024;
-constexpr int kMaxDepth = 1000;     // raytrace.depth
+constexpr int kMaxDepth = 1000;  // raytrace.depth
 // Triangles of a whole scene (about 150 bytes each once rendered: 3 GB at the limit).
 constexpr std::size_t kMaxSceneTriangles = 20000000;
 constexpr int kMaxSamples = 65536;  // raytrace.samples
@@ -117,7 +117,8 @@ class SceneReader : private SceneValues {
       for (int i = 0; i < 3; ++i)
         if (!(std::fabs(cam.position[i]) <= kMaxCoordinate))
           fail(spherical->keyLocation,
-               "the camera at \"dist\" " + num(dist) + " from \"target\" lies outside illum's range (coordinates within ±1e6)");
+               "the camera at \"dist\" " + num(dist) +
+                   " from \"target\" lies outside illum's range (coordinates within ±1e6)");
     } else if (position) {
       cam.position = point(position->value, "position");
     }
@@ -168,7 +169,8 @@ class SceneReader : private SceneValues {
       if (const Value* x = l.find("diffuse")) light.diffuse = lightColor(*x, "diffuse");
       if (const Value* x = l.find("specular")) light.specular = lightColor(*x, "specular");
       if (const Value* x = l.find("intensity")) {
-        const float k = numberIn(*x, "intensity", 0.0, kMaxLightValue, "illum's range of light values");
+        const float k =
+            numberIn(*x, "intensity", 0.0, kMaxLightValue, "illum's range of light values");
         light.ambient *= k;
         light.diffuse *= k;
         light.specular *= k;
@@ -180,7 +182,8 @@ class SceneReader : private SceneValues {
       }
       if (const Value* x = l.find("radius"))
         light.radius = numberIn(*x, "radius", 0.0, kMaxLength, "illum's range of lengths");
-      if (const Value* x = l.find("samples")) light.samples = integer(*x, "samples", 1, kMaxSamples);
+      if (const Value* x = l.find("samples"))
+        light.samples = integer(*x, "samples", 1, kMaxSamples);
       out.push_back(light);
     }
     return out;
@@ -215,7 +218,8 @@ class SceneReader : private SceneValues {
       if (const Value* x = v.find("origin")) it.from = point(*x, "origin");
       if (const Value* x = v.find("length")) it.length = length(*x, "length");
     } else {
-      fail(type->location(), "unknown overlay type " + quoted(t) + "; expected one of: line, arrow, point, axes");
+      fail(type->location(),
+           "unknown overlay type " + quoted(t) + "; expected one of: line, arrow, point, axes");
     }
     if (const Value* c = v.find("color")) it.color = color(*c, "color");
     return it;
@@ -238,7 +242,8 @@ class SceneReader : private SceneValues {
     if (const Value* x = v.find("shadows")) r.shadows = boolean(*x, "shadows");
     if (const Value* x = v.find("depth")) r.depth = integer(*x, "depth", 0, kMaxDepth);
     if (const Value* x = v.find("samples")) r.samples = integer(*x, "samples", 1, kMaxSamples);
-    if (const Value* x = v.find("seed")) r.seed = static_cast<unsigned>(integer(*x, "seed", 0, 2147483647));
+    if (const Value* x = v.find("seed"))
+      r.seed = static_cast<unsigned>(integer(*x, "seed", 0, 2147483647));
     return r;
   }
 
@@ -246,10 +251,10 @@ class SceneReader : private SceneValues {
 
   Material material(const Value& v) const {
     expectObject(v, "material");
-    checkKeys(
-        v, {"color", "ambi", "diff", "spec", "shine", "alpha", "reflection", "transparency", "ior",
-            "fresnel", "texture", "bump", "normal_map"},
-        "\"material\"");
+    checkKeys(v,
+              {"color", "ambi", "diff", "spec", "shine", "alpha", "reflection", "transparency",
+               "ior", "fresnel", "texture", "bump", "normal_map"},
+              "\"material\"");
     Material m;
     if (const Value* x = v.find("texture")) {
       m.texture = texture(*x, "texture");
@@ -262,8 +267,10 @@ class SceneReader : private SceneValues {
       const Value* image = x->find("image");
       const Value* waves = x->find("waves");
       if ((image != nullptr) == (waves != nullptr))
-        fail(x->location(), "\"bump\" needs exactly one of \"image\" (a height map) or \"waves\" (a frequency)");
-      if (image) m.bump = imageTexture(*image, "image");
+        fail(x->location(),
+             "\"bump\" needs exactly one of \"image\" (a height map) or \"waves\" (a frequency)");
+      if (image)
+        m.bump = imageTexture(*image, "image");
       else {
         m.bump.kind = Texture::Kind::Waves;
         m.bump.scale = length(*waves, "waves");
@@ -281,8 +288,7 @@ class SceneReader : private SceneValues {
       m.reflection = numberIn(*x, "reflection", 0.0f, 1.0f);
     if (const Value* x = v.find("transparency"))
       m.transparency = numberIn(*x, "transparency", 0.0f, 1.0f);
-    if (const Value* x = v.find("ior"))
-      m.ior = numberIn(*x, "ior", kMinIor, kMaxIor);
+    if (const Value* x = v.find("ior")) m.ior = numberIn(*x, "ior", kMinIor, kMaxIor);
     if (const Value* x = v.find("fresnel")) m.fresnel = boolean(*x, "fresnel");
     return m;
   }
@@ -363,9 +369,12 @@ class SceneReader : private SceneValues {
     if (s.x == 0.0f || s.y == 0.0f || s.z == 0.0f)
       fail(v.location(), "\"scale\" must not be zero (in any component)");
     for (int i = 0; i < 3; ++i)
-      if (!(std::fabs(s[i]) >= static_cast<float>(kMinLength) && std::fabs(s[i]) <= static_cast<float>(kMaxLength)))
-        fail(v.location(), "\"scale\" factors must be within [1e-06, 1e+06] in magnitude "
-                           "(illum's range of lengths), got " + num(s[i]));
+      if (!(std::fabs(s[i]) >= static_cast<float>(kMinLength) &&
+            std::fabs(s[i]) <= static_cast<float>(kMaxLength)))
+        fail(v.location(),
+             "\"scale\" factors must be within [1e-06, 1e+06] in magnitude "
+             "(illum's range of lengths), got " +
+                 num(s[i]));
     return scaling(s);
   }
 
@@ -530,14 +539,17 @@ class SceneReader : private SceneValues {
     const glm::dmat4 m(obj.worldFromObject);
     glm::dvec3 wlo(std::numeric_limits<double>::infinity()), whi(-wlo);
     for (int corner = 0; corner < 8; ++corner) {
-      const glm::dvec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+      const glm::dvec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y,
+                         (corner & 4) ? hi.z : lo.z);
       const glm::dvec3 w(m * glm::dvec4(p, 1.0));
       wlo = glm::min(wlo, w);
       whi = glm::max(whi, w);
     }
     for (int i = 0; i < 3; ++i)
-      if (!(std::fabs(wlo[i]) <= kMaxCoordinate * (1 + kSlack) && std::fabs(whi[i]) <= kMaxCoordinate * (1 + kSlack)))
-        fail(v.location(), "the object reaches " + approx(std::fabs(wlo[i]) > std::fabs(whi[i]) ? wlo[i] : whi[i]) +
+      if (!(std::fabs(wlo[i]) <= kMaxCoordinate * (1 + kSlack) &&
+            std::fabs(whi[i]) <= kMaxCoordinate * (1 + kSlack)))
+        fail(v.location(), "the object reaches " +
+                               approx(std::fabs(wlo[i]) > std::fabs(whi[i]) ? wlo[i] : whi[i]) +
                                " in world space; illum's range is coordinates within ±1e6");
     const double extent = std::max({whi.x - wlo.x, whi.y - wlo.y, whi.z - wlo.z});
     if (!(extent >= kMinLength * (1 - kSlack)))
@@ -557,7 +569,8 @@ class SceneReader : private SceneValues {
     const std::string& file = string(v, field);
     if (file.empty()) fail(v.location(), quoted(field) + " must not be empty");
     if (!assets_.image)
-      fail(v.location(), "cannot load texture " + quoted(file) + ": this program reads no image files");
+      fail(v.location(),
+           "cannot load texture " + quoted(file) + ": this program reads no image files");
     try {
       files_.push_back(resolve(file));
       return assets_.image(resolve(file));

@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-
 namespace illum {
 namespace {
 
@@ -27,14 +26,16 @@ glm::vec3 texel(const Image& img, int x, int y) {
 
 glm::vec3 Texture::sample(glm::vec2 uv) const {
   switch (kind) {
-    case Kind::None: return glm::vec3(1.0f);
+    case Kind::None:
+      return glm::vec3(1.0f);
     case Kind::Checker: {
       // The parity of floor(u·scale) + floor(v·scale), in floats: an int would overflow for
       // large uv.
       const float i = std::floor(uv.x * scale) + std::floor(uv.y * scale);
       return std::fabs(std::fmod(i, 2.0f)) == 1.0f ? colorB : colorA;
     }
-    case Kind::Waves: return glm::vec3(height(uv));
+    case Kind::Waves:
+      return glm::vec3(height(uv));
     case Kind::Image: {
       const Image& img = *image;
       // Bilinear between the four texel centres around uv (texel centres at (i + 0.5)/w).

@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -24,7 +24,8 @@ namespace {
 void embreeError(void*, RTCError code, const char* str) {
   // Embree reports through this callback (C code: no exception may cross it); the error
   // is checked with rtcGetDeviceError after the build.
-  logMessage(LogLevel::Error, "embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : ""));
+  logMessage(LogLevel::Error,
+             "embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : ""));
 }
 
 // The mesh in world space: positions by M, normals by its inverse transpose (as OpenGL's
@@ -80,7 +81,8 @@ bool finiteBox(glm::vec3 lo, glm::vec3 hi) {
 }
 
 // Ray k of a packet of N, in the sphere's object space (double precision).
-void objectRay(const SphereGeom& s, RTCRayN* ray, unsigned N, unsigned k, glm::dvec3& oo, glm::dvec3& od) {
+void objectRay(const SphereGeom& s, RTCRayN* ray, unsigned N, unsigned k, glm::dvec3& oo,
+               glm::dvec3& od) {
   const glm::dvec3 o(RTCRayN_org_x(ray, N, k), RTCRayN_org_y(ray, N, k), RTCRayN_org_z(ray, N, k));
   const glm::dvec3 d(RTCRayN_dir_x(ray, N, k), RTCRayN_dir_y(ray, N, k), RTCRayN_dir_z(ray, N, k));
   oo = glm::dvec3(s.objectFromWorld * glm::dvec4(o, 1.0));
@@ -118,7 +120,8 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
       s.boundsLo = c - ext - pad;
       s.boundsHi = c + ext + pad;
       s.object = i;
-      if (!finiteBox(s.boundsLo, s.boundsHi)) continue;  // refused by the scene reader; never traced
+      if (!finiteBox(s.boundsLo, s.boundsHi))
+        continue;  // refused by the scene reader; never traced
       spheres_.push_back(s);
       continue;
     }
@@ -136,8 +139,8 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
     // The buffer holds one padding vertex (Embree reads vertices with 16-byte loads).
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                g.positions.data(), 0, sizeof(glm::vec3), g.positions.size() - 1);
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                               g.triangles.data(), 0, sizeof(glm::uvec3), g.triangles.size());
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, g.triangles.data(),
+                               0, sizeof(glm::uvec3), g.triangles.size());
     rtcCommitGeometry(geom);
     const unsigned id = rtcAttachGeometry(scene_, geom);
     rtcReleaseGeometry(geom);
@@ -170,8 +173,12 @@ void EmbreeScene::sphereBounds(const RTCBoundsFunctionArguments* args) {
   const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
   const SphereGeom& s = self->spheres_[args->primID];
   RTCBounds* b = args->bounds_o;
-  b->lower_x = s.boundsLo.x; b->lower_y = s.boundsLo.y; b->lower_z = s.boundsLo.z;
-  b->upper_x = s.boundsHi.x; b->upper_y = s.boundsHi.y; b->upper_z = s.boundsHi.z;
+  b->lower_x = s.boundsLo.x;
+  b->lower_y = s.boundsLo.y;
+  b->lower_z = s.boundsLo.z;
+  b->upper_x = s.boundsHi.x;
+  b->upper_y = s.boundsHi.y;
+  b->upper_z = s.boundsHi.z;
 }
 
 void EmbreeScene::sphereIntersect(const RTCIntersectFunctionNArguments* args) {
@@ -184,8 +191,8 @@ void EmbreeScene::sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     if (!args->valid[k]) continue;
     glm::dvec3 oo, od;
     objectRay(s, ray, args->N, k, oo, od);
-    const double t = unitSphereHit(oo, od, RTCRayN_tnear(ray, args->N, k),
-                                   RTCRayN_tfar(ray, args->N, k));
+    const double t =
+        unitSphereHit(oo, od, RTCRayN_tnear(ray, args->N, k), RTCRayN_tfar(ray, args->N, k));
     if (t < 0.0) continue;
     const glm::dvec3 n = glm::normalize(s.normalFromObject * (oo + t * od));
     RTCRayN_tfar(ray, args->N, k) = static_cast<float>(t);
@@ -224,14 +231,17 @@ SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
     // secondary rays then need only a tiny offset to leave the surface.
     const glm::dvec3 o(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z);
     const glm::dvec3 d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
-    const glm::dvec3 po = glm::dvec3(s.objectFromWorld * glm::dvec4(o + static_cast<double>(rh.ray.tfar) * d, 1.0));
+    const glm::dvec3 po =
+        glm::dvec3(s.objectFromWorld * glm::dvec4(o + static_cast<double>(rh.ray.tfar) * d, 1.0));
     const double lo = glm::length(po);
     const glm::dvec3 pu = lo > 0.0 ? po / lo : po;
     h.position = glm::vec3(s.worldFromObject * glm::dvec4(pu, 1.0));
     // uv as makeSphere lays them: u = longitude / 2π, v = latitude / π + ½.
     double u = std::atan2(pu.y, pu.x) / (2.0 * 3.14159265358979323846);
     if (u < 0.0) u += 1.0;
-    h.uv = glm::vec2(static_cast<float>(u), static_cast<float>(std::asin(glm::clamp(pu.z, -1.0, 1.0)) / 3.14159265358979323846 + 0.5));
+    h.uv = glm::vec2(
+        static_cast<float>(u),
+        static_cast<float>(std::asin(glm::clamp(pu.z, -1.0, 1.0)) / 3.14159265358979323846 + 0.5));
     const glm::dvec3 tw = glm::dmat3(s.worldFromObject) * glm::dvec3(-pu.y, pu.x, 0.0);
     const double lt = glm::length(tw);
     h.tangent = lt > 1e-12 ? glm::vec3(tw / lt) : glm::vec3(0.0f);
@@ -248,7 +258,8 @@ SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
   h.position = w * g.positions[tri.x] + u * g.positions[tri.y] + v * g.positions[tri.z];
   const glm::vec3 n = w * g.normals[tri.x] + u * g.normals[tri.y] + v * g.normals[tri.z];
   // The triangle's own normal, counter-clockwise = outward: (p1 − p0) × (p2 − p0).
-  const glm::vec3 ng = glm::cross(g.positions[tri.y] - g.positions[tri.x], g.positions[tri.z] - g.positions[tri.x]);
+  const glm::vec3 ng =
+      glm::cross(g.positions[tri.y] - g.positions[tri.x], g.positions[tri.z] - g.positions[tri.x]);
   const float lg = glm::length(ng);
   h.geometricNormal = lg > 0.0f ? ng / lg : glm::vec3(0.0f, 0.0f, 1.0f);
   const float len = glm::length(n);
@@ -257,7 +268,8 @@ SurfaceHit EmbreeScene::surface(const RTCRayHit& rh) const {
     const glm::vec2 t0 = g.uvs[tri.x], t1 = g.uvs[tri.y], t2 = g.uvs[tri.z];
     h.uv = w * t0 + u * t1 + v * t2;
     // ∂P/∂u of the triangle from its edges in position and uv space.
-    const glm::vec3 e1 = g.positions[tri.y] - g.positions[tri.x], e2 = g.positions[tri.z] - g.positions[tri.x];
+    const glm::vec3 e1 = g.positions[tri.y] - g.positions[tri.x],
+                    e2 = g.positions[tri.z] - g.positions[tri.x];
     const glm::vec2 d1 = t1 - t0, d2 = t2 - t0;
     const float det = d1.x * d2.y - d2.x * d1.y;
     if (std::abs(det) > 1e-20f) {
@@ -279,8 +291,12 @@ void EmbreeScene::intersect8(const Ray* rays, const float* tnear, const float* t
   for (int k = 0; k < 8; ++k) {
     v[k] = valid[k] ? -1 : 0;
     const Ray& r = rays[k];
-    rh.ray.org_x[k] = r.origin.x; rh.ray.org_y[k] = r.origin.y; rh.ray.org_z[k] = r.origin.z;
-    rh.ray.dir_x[k] = r.direction.x; rh.ray.dir_y[k] = r.direction.y; rh.ray.dir_z[k] = r.direction.z;
+    rh.ray.org_x[k] = r.origin.x;
+    rh.ray.org_y[k] = r.origin.y;
+    rh.ray.org_z[k] = r.origin.z;
+    rh.ray.dir_x[k] = r.direction.x;
+    rh.ray.dir_y[k] = r.direction.y;
+    rh.ray.dir_z[k] = r.direction.z;
     if (!usable(r) || std::isnan(tnear[k]) || std::isnan(tfar[k])) v[k] = 0;
     rh.ray.tnear[k] = tnear[k];
     rh.ray.tfar[k] = tfar[k];
@@ -296,11 +312,18 @@ void EmbreeScene::intersect8(const Ray* rays, const float* tnear, const float* t
     found[k] = v[k] && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
     if (!found[k]) continue;
     RTCRayHit one;
-    one.ray.org_x = rh.ray.org_x[k]; one.ray.org_y = rh.ray.org_y[k]; one.ray.org_z = rh.ray.org_z[k];
-    one.ray.dir_x = rh.ray.dir_x[k]; one.ray.dir_y = rh.ray.dir_y[k]; one.ray.dir_z = rh.ray.dir_z[k];
+    one.ray.org_x = rh.ray.org_x[k];
+    one.ray.org_y = rh.ray.org_y[k];
+    one.ray.org_z = rh.ray.org_z[k];
+    one.ray.dir_x = rh.ray.dir_x[k];
+    one.ray.dir_y = rh.ray.dir_y[k];
+    one.ray.dir_z = rh.ray.dir_z[k];
     one.ray.tfar = rh.ray.tfar[k];
-    one.hit.Ng_x = rh.hit.Ng_x[k]; one.hit.Ng_y = rh.hit.Ng_y[k]; one.hit.Ng_z = rh.hit.Ng_z[k];
-    one.hit.u = rh.hit.u[k]; one.hit.v = rh.hit.v[k];
+    one.hit.Ng_x = rh.hit.Ng_x[k];
+    one.hit.Ng_y = rh.hit.Ng_y[k];
+    one.hit.Ng_z = rh.hit.Ng_z[k];
+    one.hit.u = rh.hit.u[k];
+    one.hit.v = rh.hit.v[k];
     one.hit.primID = rh.hit.primID[k];
     one.hit.geomID = rh.hit.geomID[k];
     hits[k] = surface(one);
@@ -312,8 +335,12 @@ bool EmbreeScene::occluded(const Ray& ray, float tnear, float tfar) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r;
-  r.org_x = ray.origin.x; r.org_y = ray.origin.y; r.org_z = ray.origin.z;
-  r.dir_x = ray.direction.x; r.dir_y = ray.direction.y; r.dir_z = ray.direction.z;
+  r.org_x = ray.origin.x;
+  r.org_y = ray.origin.y;
+  r.org_z = ray.origin.z;
+  r.dir_x = ray.direction.x;
+  r.dir_y = ray.direction.y;
+  r.dir_z = ray.direction.z;
   r.tnear = tnear;
   r.tfar = tfar;
   r.time = 0.0f;
@@ -329,8 +356,12 @@ bool EmbreeScene::intersect(const Ray& ray, float tnear, float tfar, SurfaceHit&
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
-  rh.ray.org_x = ray.origin.x; rh.ray.org_y = ray.origin.y; rh.ray.org_z = ray.origin.z;
-  rh.ray.dir_x = ray.direction.x; rh.ray.dir_y = ray.direction.y; rh.ray.dir_z = ray.direction.z;
+  rh.ray.org_x = ray.origin.x;
+  rh.ray.org_y = ray.origin.y;
+  rh.ray.org_z = ray.origin.z;
+  rh.ray.dir_x = ray.direction.x;
+  rh.ray.dir_y = ray.direction.y;
+  rh.ray.dir_z = ray.direction.z;
   rh.ray.tnear = tnear;
   rh.ray.tfar = tfar;
   rh.ray.time = 0.0f;

@@ -22,7 +22,7 @@ struct SphereGeom {
   glm::dmat4 objectFromWorld;
   glm::dmat3 normalFromObject;  ///< inverse transpose of worldFromObject's 3x3 block
   glm::vec3 boundsLo, boundsHi;
-  unsigned object;              ///< index into Scene::objects
+  unsigned object;  ///< index into Scene::objects
 };
 
 /// One world-space triangle mesh.
@@ -37,7 +37,7 @@ struct MeshGeom {
 /// A surface point found by a ray.
 struct SurfaceHit {
   glm::vec3 position;
-  glm::vec3 normal;   ///< unit, interpolated (meshes) or exact (spheres); not yet flipped
+  glm::vec3 normal;           ///< unit, interpolated (meshes) or exact (spheres); not yet flipped
   glm::vec3 geometricNormal;  ///< unit normal of the surface itself (triangle, or sphere's)
   glm::vec2 uv{0.0f};         ///< texture coordinates (mesh uvs; spheres: longitude, latitude)
   glm::vec3 tangent{0.0f};    ///< unit ∂P/∂u, or zero where undefined
@@ -70,7 +70,7 @@ class EmbreeScene {
   RTCScene scene_ = nullptr;
   std::vector<MeshGeom> meshes_;
   std::vector<SphereGeom> spheres_;
-  std::vector<int> meshOfGeom_;     ///< geomID -> index into meshes_, or -1
+  std::vector<int> meshOfGeom_;  ///< geomID -> index into meshes_, or -1
   unsigned sphereGeomID_ = RTC_INVALID_GEOMETRY_ID;
 
   static void sphereBounds(const RTCBoundsFunctionArguments* args);

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <glm/geometric.hpp>
 
-#include "illum/shading/shading.h"
 #include "illum/io/text.h"
+#include "illum/shading/shading.h"
 
 namespace illum {
 namespace {
@@ -70,7 +70,8 @@ Image decomposition(const Scene& scene, const RenderOptions& options) {
     drawText(panel, labels[k], 0.5f * options.width, options.height - 0.6f * size, size,
              glm::vec3(1.0f), 1);
     blit(out, panel, k * options.width, 0);
-    if (k > 0) fillRect(out, k * options.width, 0, k * options.width + 1, options.height, glm::vec3(0.5f));
+    if (k > 0)
+      fillRect(out, k * options.width, 0, k * options.width + 1, options.height, glm::vec3(0.5f));
   }
   return out;
 }
@@ -96,10 +97,10 @@ Image falloffPlot(int width, int height) {
   drawLine(img, left, top, left, bottom, 1.5f, black);
   drawText(img, "angle between -u and w_r", 0.5f * (left + right), bottom + 2.7f * size, size,
            black, 1);
-  drawText(img, "(-u\u00b7w_r)^(1/(1-shine)), the course's highlight falloff", 0.5f * (left + right),
-           top - 0.8f * size, size, black, 1);
-  const glm::vec3 colors[4] = {{0.85f, 0.2f, 0.15f}, {0.9f, 0.6f, 0.0f}, {0.15f, 0.55f, 0.2f},
-                               {0.2f, 0.3f, 0.85f}};
+  drawText(img, "(-u\u00b7w_r)^(1/(1-shine)), the course's highlight falloff",
+           0.5f * (left + right), top - 0.8f * size, size, black, 1);
+  const glm::vec3 colors[4] = {
+      {0.85f, 0.2f, 0.15f}, {0.9f, 0.6f, 0.0f}, {0.15f, 0.55f, 0.2f}, {0.2f, 0.3f, 0.85f}};
   for (int k = 0; k < 4; ++k) {
     float px = 0, py = 0;
     for (int s = 0; s <= 360; ++s) {
@@ -113,8 +114,9 @@ Image falloffPlot(int width, int height) {
     const float ly = top + (0.8f + 1.4f * k) * size;
     drawLine(img, X(50.0f), ly - 0.3f * size, X(50.0f) + 1.5f * size, ly - 0.3f * size, 2.5f,
              colors[k]);
-    drawText(img, "shine " + format("%.2g", kShines[k]) + "  (exponent " +
-                      format("%.3g", glsl::illum_course_exponent(kShines[k])) + ")",
+    drawText(img,
+             "shine " + format("%.2g", kShines[k]) + "  (exponent " +
+                 format("%.3g", glsl::illum_course_exponent(kShines[k])) + ")",
              X(50.0f) + 2.0f * size, ly, size, black, 0);
   }
   return img;

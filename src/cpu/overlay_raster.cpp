@@ -212,7 +212,8 @@ void drawSegment(Image& img, const std::vector<float>& depth, const OverlayGeome
 
 // A segment a-b clipped to the frustum and drawn.
 void drawLine(Image& img, const std::vector<float>& depth, const OverlayGeometry& o,
-              const Rows& rows, const FloatView& fv, const ClipView& cv, glm::vec3 a, glm::vec3 b, glm::vec3 color) {
+              const Rows& rows, const FloatView& fv, const ClipView& cv, glm::vec3 a, glm::vec3 b,
+              glm::vec3 color) {
   ClipSegment l;
   if (!clipSegment(cv, a, b, l)) return;
   const double s0 = l.s0, s1 = l.s1;
@@ -277,7 +278,8 @@ void rasterizeOverlay(Image& img, const std::vector<float>& depth, const Camera&
   cv.ky = 1.0 + 2.0 * kGuardBandPx / cv.H;
 
   for (std::size_t s = 0; s + 1 < o.lines.size(); s += 2)
-    drawLine(img, depth, o, rows, fv, cv, o.lines[s].position, o.lines[s + 1].position, o.lines[s].color);
+    drawLine(img, depth, o, rows, fv, cv, o.lines[s].position, o.lines[s + 1].position,
+             o.lines[s].color);
   for (const OverlayVertex& pt : o.points) drawPoint(img, depth, o, rows, fv, cv, pt);
 }
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "illum/io/png_writer.h"
-#include "illum/io/output_file.h"
 #include "illum/cpu/render.h"
+#include "illum/io/output_file.h"
+#include "illum/io/png_writer.h"
 
 namespace illum {
 

@@ -6,18 +6,18 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <atomic>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <optional>
 #include <utility>
-#include <glm/geometric.hpp>
 
 #include "embree_scene.h"
-#include "optics.h"
-#include "illum/error.h"
 #include "illum/cpu/render.h"
+#include "illum/error.h"
+#include "optics.h"
 #include "overlay_raster.h"
 #include "progress.h"
 
@@ -37,8 +37,8 @@ struct Frame {
   const cpu::EmbreeScene& embree;
   ShadingContext ctx;
   glm::vec3 forward;
-  int width, height;          ///< of the whole picture
-  int y0 = 0;                 ///< first row of the band being rendered (img and depth hold the band)
+  int width, height;  ///< of the whole picture
+  int y0 = 0;         ///< first row of the band being rendered (img and depth hold the band)
   std::vector<float>* depth;  ///< eye-space depth per pixel of the band, for overlays (or nullptr)
   bool whitted;               ///< shadows or mirrors or refraction somewhere in the scene
   int samples;                ///< per pixel
@@ -51,7 +51,8 @@ struct Rng {
   std::uint64_t state;
   int raysLeft = kMaxSecondaryRays;
   Rng(std::uint64_t pixel, std::uint64_t sample, std::uint64_t seed)
-      : state((pixel * 0x9E3779B97F4A7C15ull) ^ (sample * 0xBF58476D1CE4E5B9ull) ^ (seed * 0x94D049BB133111EBull)) {
+      : state((pixel * 0x9E3779B97F4A7C15ull) ^ (sample * 0xBF58476D1CE4E5B9ull) ^
+              (seed * 0x94D049BB133111EBull)) {
     next();
   }
   std::uint32_t next() {
@@ -96,7 +97,8 @@ void lightVisibility(const Frame& f, glm::vec3 P, glm::vec3 N, glm::vec3 Ng, Rng
       if (n > 1) {
         // Stratified over the disc: cell (k % cols, k / cols) of a square, mapped to the
         // disc by polar coordinates (concentric-ish: sqrt for uniform area).
-        const float u = ((k % cols) + rng.uniform()) / cols, v = ((k / cols) + rng.uniform()) / cols;
+        const float u = ((k % cols) + rng.uniform()) / cols,
+                    v = ((k / cols) + rng.uniform()) / cols;
         const float r = L.radius * std::sqrt(u), phi = 6.2831853f * std::min(v, 0.999999f);
         target += r * (std::cos(phi) * a + std::sin(phi) * b);
       }
@@ -138,7 +140,8 @@ void applyDetail(const Material& m, const cpu::SurfaceHit& hit, Material& out, g
 // Colour at a hit: the model's local colour (with shadows when asked), plus
 // kr × (colour seen along the mirror direction) + kt × (colour seen along the refracted
 // direction) — Whitted's formula (model.md §8).
-glm::vec3 shadeHit(const Frame& f, const Ray& ray, const cpu::SurfaceHit& hit, int depth, Rng& rng) {
+glm::vec3 shadeHit(const Frame& f, const Ray& ray, const cpu::SurfaceHit& hit, int depth,
+                   Rng& rng) {
   const Object& obj = f.scene.objects[hit.object];
   // Light the side facing the viewer (model.md §7).
   const bool backFacing = glm::dot(hit.normal, ray.direction) > 0.0f;
@@ -162,7 +165,8 @@ glm::vec3 shadeHit(const Frame& f, const Ray& ray, const cpu::SurfaceHit& hit, i
   } else {
     color = shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights);
   }
-  if (depth >= f.scene.raytrace.depth || (m.reflection <= 0.0f && m.transparency <= 0.0f)) return color;
+  if (depth >= f.scene.raytrace.depth || (m.reflection <= 0.0f && m.transparency <= 0.0f))
+    return color;
 
   const glm::vec3 d = ray.direction;
   const glm::vec3 mirror = cpu::mirrorDirection(d, N);
@@ -231,10 +235,12 @@ void shadeSpan(const Frame& f, Image& img, int i0, int n, int j) {
   for (int k = 0; k < n; ++k) {
     const std::size_t pixel = static_cast<std::size_t>(j) * f.width + i0 + k;
     Rng rng(pixel, 0, f.scene.raytrace.seed);
-    img.at(i0 + k, j - f.y0) = found[k] ? shadeHit(f, rays[k], hits[k], 0, rng) : f.scene.background;
+    img.at(i0 + k, j - f.y0) =
+        found[k] ? shadeHit(f, rays[k], hits[k], 0, rng) : f.scene.background;
     if (f.depth)
-      (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] = found[k] ? hits[k].t * glm::dot(rays[k].direction, f.forward)
-                                   : std::numeric_limits<float>::infinity();
+      (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] =
+          found[k] ? hits[k].t * glm::dot(rays[k].direction, f.forward)
+                   : std::numeric_limits<float>::infinity();
   }
 }
 
@@ -262,8 +268,10 @@ void shadeSupersampled(const Frame& f, Image& img, int i, int j) {
     Ray ray;
     float tnear = 0, tfar = 0;
     cpu::SurfaceHit hit;
-    const bool ok = primaryRay(f, i + 0.5f, j + 0.5f, ray, tnear, tfar) && f.embree.intersect(ray, tnear, tfar, hit);
-    (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] = ok ? hit.t * glm::dot(ray.direction, f.forward) : std::numeric_limits<float>::infinity();
+    const bool ok = primaryRay(f, i + 0.5f, j + 0.5f, ray, tnear, tfar) &&
+                    f.embree.intersect(ray, tnear, tfar, hit);
+    (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] =
+        ok ? hit.t * glm::dot(ray.direction, f.forward) : std::numeric_limits<float>::infinity();
   }
 }
 
@@ -289,8 +297,16 @@ void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
   bandRows = std::min(bandRows, options.height);
   const cpu::EmbreeScene embree(scene);
   std::vector<float> depth;
-  Frame f{scene, embree, {}, scene.camera.forward(), options.width, options.height, 0,
-          scene.overlays.empty() ? nullptr : &depth, needsWhitted(scene), samples};
+  Frame f{scene,
+          embree,
+          {},
+          scene.camera.forward(),
+          options.width,
+          options.height,
+          0,
+          scene.overlays.empty() ? nullptr : &depth,
+          needsWhitted(scene),
+          samples};
   f.ctx.model = options.model.value_or(scene.model);
   f.ctx.components = options.components;
   f.ctx.sceneAmbient = scene.ambient;
@@ -300,7 +316,8 @@ void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
   const auto tileRows = [](int rows) { return (rows + kTile - 1) / kTile; };
   std::size_t totalTiles = 0;
   for (int y0 = 0; y0 < options.height; y0 += bandRows)
-    totalTiles += static_cast<std::size_t>(tilesX) * tileRows(std::min(bandRows, options.height - y0));
+    totalTiles +=
+        static_cast<std::size_t>(tilesX) * tileRows(std::min(bandRows, options.height - y0));
   std::atomic<bool> cancelled{false};
   const OverlayGeometry overlays = overlayGeometry(scene.overlays);
   cpu::Progress progress(totalTiles, options.progress);
@@ -338,7 +355,8 @@ void renderBands(const Scene& scene, const RenderOptions& options, int bandRows,
     if (cancelled) throw Interrupted();
     // Overlays over the band, depth-tested against its surfaces (they are clipped to the
     // picture first, so each band costs at most a pass along every line).
-    if (!scene.overlays.empty()) cpu::rasterizeOverlay(img, depth, scene.camera, overlays, options.height, y0);
+    if (!scene.overlays.empty())
+      cpu::rasterizeOverlay(img, depth, scene.camera, overlays, options.height, y0);
     sink(img, y0);
   }
 }

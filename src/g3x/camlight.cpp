@@ -13,8 +13,8 @@ Camera G3xState::camera() const {
   c.position = glm::vec3(cam.pos->x, cam.pos->y, cam.pos->z);
   c.target = glm::vec3(cam.tar->x, cam.tar->y, cam.tar->z);
   c.up = glm::vec3(cam.upv.x, cam.upv.y, cam.upv.z);
-  c.fovy = static_cast<float>(cam.near);   // libg3x's "near" is gluPerspective's fovy
-  c.near = static_cast<float>(cam.open);   // ... its "open" the zNear
+  c.fovy = static_cast<float>(cam.near);  // libg3x's "near" is gluPerspective's fovy
+  c.near = static_cast<float>(cam.open);  // ... its "open" the zNear
   c.far = static_cast<float>(cam.far);
   return c;
 }
@@ -27,7 +27,8 @@ double libg3xTheta(const G3Xpoint& p) {
 }
 
 G3Xvector spherical(double theta, double phi, double dist) {
-  return G3Xvector{dist * std::cos(theta) * std::cos(phi), dist * std::sin(theta) * std::cos(phi), dist * std::sin(phi)};
+  return G3Xvector{dist * std::cos(theta) * std::cos(phi), dist * std::sin(theta) * std::cos(phi),
+                   dist * std::sin(phi)};
 }
 }  // namespace
 
@@ -79,16 +80,22 @@ void g3x_SetCameraCartesian(G3Xpoint pos, G3Xpoint tar) {
 
 // 6d only stores the value (the eye moves at the next drag); otherwise the camera moves now.
 void g3x_SetCameraTheta(double theta) {
-  if (illum::g3x::compat6d()) state().cam.theta = theta;
-  else g3x_SetCameraSpheric3(theta, state().cam.phi, state().cam.dist);
+  if (illum::g3x::compat6d())
+    state().cam.theta = theta;
+  else
+    g3x_SetCameraSpheric3(theta, state().cam.phi, state().cam.dist);
 }
 void g3x_SetCameraPhi(double phi) {
-  if (illum::g3x::compat6d()) state().cam.phi = phi;
-  else g3x_SetCameraSpheric3(state().cam.theta, phi, state().cam.dist);
+  if (illum::g3x::compat6d())
+    state().cam.phi = phi;
+  else
+    g3x_SetCameraSpheric3(state().cam.theta, phi, state().cam.dist);
 }
 void g3x_SetCameraDist(double dist) {
-  if (illum::g3x::compat6d()) state().cam.dist = dist;
-  else g3x_SetCameraSpheric3(state().cam.theta, state().cam.phi, dist);
+  if (illum::g3x::compat6d())
+    state().cam.dist = dist;
+  else
+    g3x_SetCameraSpheric3(state().cam.theta, state().cam.phi, dist);
 }
 void g3x_SetCameraTar(G3Xpoint tar) { *state().cam.tar = tar; }
 

@@ -46,12 +46,18 @@ G3Xcolor ramp(float h, float v, float a, float (*mod)(float)) {
   if (mod) x = mod(x);
   x *= v;
   switch (k) {
-    case 0: return rgba(v, x, 0.f, a);
-    case 1: return rgba(v - x, v, 0.f, a);
-    case 2: return rgba(0.f, v, x, a);
-    case 3: return rgba(0.f, v - x, v, a);
-    case 4: return rgba(x, 0.f, v, a);
-    default: return rgba(v, 0.f, v - x, a);
+    case 0:
+      return rgba(v, x, 0.f, a);
+    case 1:
+      return rgba(v - x, v, 0.f, a);
+    case 2:
+      return rgba(0.f, v, x, a);
+    case 3:
+      return rgba(0.f, v - x, v, a);
+    case 4:
+      return rgba(x, 0.f, v, a);
+    default:
+      return rgba(v, 0.f, v - x, a);
   }
 }
 
@@ -110,7 +116,8 @@ G3Xcolor g3x_hsva_rgba_4f(float h, float s, float v, float a) { return hsvToRgb(
 G3Xcolor g3x_h110_rgba_1f(float h) { return hsvToRgb(h, 1.f, 1.f, 0.f); }
 
 void g3x_ColorMapHSV360(G3Xcolor* map, int n) {
-  for (int i = 0; i < n; ++i) map[i] = hsvToRgb(static_cast<float>(static_cast<double>(i) / n), 1.f, 1.f, 0.f);
+  for (int i = 0; i < n; ++i)
+    map[i] = hsvToRgb(static_cast<float>(static_cast<double>(i) / n), 1.f, 1.f, 0.f);
 }
 
 void g3x_ColorMapHSV360_va(G3Xcolor* map, int n, float v, float a) {

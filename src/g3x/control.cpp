@@ -13,7 +13,8 @@ namespace {
 
 // The keys libg3x keeps for itself (its own actions).
 bool reserved(char key) {
-  return key == 27 || key == ' ' || key == '\t' || key == '?' || std::strchr("xXyYzZ", key) != nullptr;
+  return key == 27 || key == ' ' || key == '\t' || key == '?' ||
+         std::strchr("xXyYzZ", key) != nullptr;
 }
 
 bool checkName(const char* fn, const char* name, const void* var) {
@@ -46,7 +47,8 @@ int addScroll(const char* fn, Control::Kind kind, const char* name, double* d, i
   return c.id;
 }
 
-int addAnonymous(const char* fn, Control::Kind kind, const char* name, double init, const char* info) {
+int addAnonymous(const char* fn, Control::Kind kind, const char* name, double init,
+                 const char* info) {
   if (!name) {
     warn(std::string(fn) + ": NULL name (control ignored)");
     return -1;
@@ -58,7 +60,8 @@ int addAnonymous(const char* fn, Control::Kind kind, const char* name, double in
 
 Control* scroll(const char* fn, int id) {
   for (Control& c : state().controls)
-    if ((c.kind == Control::Kind::ScrollH || c.kind == Control::Kind::ScrollV) && c.id == id) return &c;
+    if ((c.kind == Control::Kind::ScrollH || c.kind == Control::Kind::ScrollV) && c.id == id)
+      return &c;
   warn(std::string(fn) + ": no scrollbar " + std::to_string(id));
   return nullptr;
 }
@@ -71,24 +74,32 @@ using illum::g3x::state;
 
 extern "C" {
 
-int g3x_CreateScrollh_d(const char* name, double* prm, double min, double max, double mf, const char* info) {
-  return illum::g3x::addScroll("g3x_CreateScrollh_d", Control::Kind::ScrollH, name, prm, nullptr, min, max, mf, info);
+int g3x_CreateScrollh_d(const char* name, double* prm, double min, double max, double mf,
+                        const char* info) {
+  return illum::g3x::addScroll("g3x_CreateScrollh_d", Control::Kind::ScrollH, name, prm, nullptr,
+                               min, max, mf, info);
 }
 int g3x_CreateScrollh_i(const char* name, int* prm, int min, int max, double mf, const char* info) {
-  return illum::g3x::addScroll("g3x_CreateScrollh_i", Control::Kind::ScrollH, name, nullptr, prm, min, max, mf, info);
+  return illum::g3x::addScroll("g3x_CreateScrollh_i", Control::Kind::ScrollH, name, nullptr, prm,
+                               min, max, mf, info);
 }
-int g3x_CreateScrollv_d(const char* name, double* prm, double min, double max, double mf, const char* info) {
-  return illum::g3x::addScroll("g3x_CreateScrollv_d", Control::Kind::ScrollV, name, prm, nullptr, min, max, mf, info);
+int g3x_CreateScrollv_d(const char* name, double* prm, double min, double max, double mf,
+                        const char* info) {
+  return illum::g3x::addScroll("g3x_CreateScrollv_d", Control::Kind::ScrollV, name, prm, nullptr,
+                               min, max, mf, info);
 }
 int g3x_CreateScrollv_i(const char* name, int* prm, int min, int max, double mf, const char* info) {
-  return illum::g3x::addScroll("g3x_CreateScrollv_i", Control::Kind::ScrollV, name, nullptr, prm, min, max, mf, info);
+  return illum::g3x::addScroll("g3x_CreateScrollv_i", Control::Kind::ScrollV, name, nullptr, prm,
+                               min, max, mf, info);
 }
 
 int g3x_CreateAnonymousScrollh(const char* name, double init, const char* info) {
-  return illum::g3x::addAnonymous("g3x_CreateAnonymousScrollh", Control::Kind::ScrollH, name, init, info);
+  return illum::g3x::addAnonymous("g3x_CreateAnonymousScrollh", Control::Kind::ScrollH, name, init,
+                                  info);
 }
 int g3x_CreateAnonymousScrollv(const char* name, double init, const char* info) {
-  return illum::g3x::addAnonymous("g3x_CreateAnonymousScrollv", Control::Kind::ScrollV, name, init, info);
+  return illum::g3x::addAnonymous("g3x_CreateAnonymousScrollv", Control::Kind::ScrollV, name, init,
+                                  info);
 }
 
 double g3x_GetScrollCursor(int id) {
@@ -107,7 +118,9 @@ void g3x_SetScrollColor(int id, G3Xcolor col) {
   }
 }
 
-void g3x_SetScrollWidth(int width) { state().scrollWidth = width < 3 ? 3 : width > 12 ? 12 : width; }
+void g3x_SetScrollWidth(int width) {
+  state().scrollWidth = width < 3 ? 3 : width > 12 ? 12 : width;
+}
 
 int g3x_GetSwitch(void) {
   const int k = state().pressedSwitch;
@@ -149,7 +162,8 @@ int g3x_GetButton(void) {
 
 bool g3x_CreatePopUp(const char* name, void (*action)(void), const char* info) {
   if (!name || !action) {
-    illum::g3x::warn(std::string("g3x_CreatePopUp: NULL ") + (name ? "action" : "name") + " (pop-up ignored)");
+    illum::g3x::warn(std::string("g3x_CreatePopUp: NULL ") + (name ? "action" : "name") +
+                     " (pop-up ignored)");
     return false;
   }
   Control c{Control::Kind::PopUp, name, info ? info : ""};
@@ -170,7 +184,8 @@ bool g3x_SetKeyAction(char key, void (*action)(void), const char* info) {
   }
   for (const auto& k : state().keys)
     if (k.key == key) {
-      illum::g3x::warn(std::string("g3x_SetKeyAction: key '") + key + "' is already used (" + k.info + ")");
+      illum::g3x::warn(std::string("g3x_SetKeyAction: key '") + key + "' is already used (" +
+                       k.info + ")");
       return false;
     }
   state().keys.push_back({key, action, info ? info : ""});
@@ -197,13 +212,14 @@ bool g3x_SetSpecialKeyAction(int key, void (*action)(void), const char* info) {
   return true;
 }
 
-static bool addParameter(const char* fn, double* d, int* i, const char* name, double step, double min,
-                         double max, char mode) {
+static bool addParameter(const char* fn, double* d, int* i, const char* name, double step,
+                         double min, double max, char mode) {
   if (!d && !i) {
     illum::g3x::warn(std::string(fn) + ": NULL parameter (ignored)");
     return false;
   }
-  if (!(max > min) || (mode != '+' && mode != '*') || (mode == '*' && step <= 1.0) || (mode == '+' && step <= 0.0)) {
+  if (!(max > min) || (mode != '+' && mode != '*') || (mode == '*' && step <= 1.0) ||
+      (mode == '+' && step <= 0.0)) {
     illum::g3x::warn(std::string(fn) + ": \"" + (name ? name : "?") +
                      "\" needs min < max and mode '+' (step > 0) or '*' (step > 1) (ignored)");
     return false;
@@ -220,7 +236,8 @@ static bool addParameter(const char* fn, double* d, int* i, const char* name, do
   return true;
 }
 
-bool g3x_SetControlParameter_d(double* p, const char* name, double step, double min, double max, char mode) {
+bool g3x_SetControlParameter_d(double* p, const char* name, double step, double min, double max,
+                               char mode) {
   return addParameter("g3x_SetControlParameter_d", p, nullptr, name, step, min, max, mode);
 }
 
@@ -231,21 +248,33 @@ bool g3x_SetControlParameter_i(int* p, const char* name, int step, int min, int 
 void g3x_ChangeControlParameter(int key) {
   auto& s = state();
   if (s.parameters.empty()) return;
-  if (key == GLUT_KEY_PAGE_UP) s.selectedParameter = (s.selectedParameter + 1) % s.parameters.size();
+  if (key == GLUT_KEY_PAGE_UP)
+    s.selectedParameter = (s.selectedParameter + 1) % s.parameters.size();
   if (key == GLUT_KEY_PAGE_DOWN)
     s.selectedParameter = (s.selectedParameter + s.parameters.size() - 1) % s.parameters.size();
   illum::g3x::ControlParameter& p = s.parameters[s.selectedParameter];
   double v = p.d ? *p.d : *p.i;
   switch (key) {
-    case GLUT_KEY_LEFT: v = p.min; break;
-    case GLUT_KEY_RIGHT: v = p.max; break;
-    case GLUT_KEY_UP: v = p.mode == '+' ? v + p.step : v * p.step; break;
-    case GLUT_KEY_DOWN: v = p.mode == '+' ? v - p.step : v / p.step; break;
-    default: break;
+    case GLUT_KEY_LEFT:
+      v = p.min;
+      break;
+    case GLUT_KEY_RIGHT:
+      v = p.max;
+      break;
+    case GLUT_KEY_UP:
+      v = p.mode == '+' ? v + p.step : v * p.step;
+      break;
+    case GLUT_KEY_DOWN:
+      v = p.mode == '+' ? v - p.step : v / p.step;
+      break;
+    default:
+      break;
   }
   v = v < p.min ? p.min : v > p.max ? p.max : v;
-  if (p.d) *p.d = v;
-  else *p.i = static_cast<int>(v < 0 ? v - 0.5 : v + 0.5);
+  if (p.d)
+    *p.d = v;
+  else
+    *p.i = static_cast<int>(v < 0 ? v - 0.5 : v + 0.5);
 }
 
 }  // extern "C"

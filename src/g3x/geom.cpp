@@ -36,7 +36,6 @@ CosSin lut(long long idx) {
   return table[static_cast<std::size_t>(i)];
 }
 
-
 // The table index of |angle| in half degrees: the truncation, taken modulo 720 in double
 // first (floor(x) mod 720 = floor(fmod(x, 720)) for x >= 0), so that a huge angle (1e19) is not
 // converted to an integer out of range; NaN and infinities give index 0.
@@ -96,11 +95,17 @@ G3Xvector g3x_ProdVect3P(G3Xpoint A, G3Xpoint B, G3Xpoint C) {
   return g3x_ProdVect(g3x_Vector(A, B), g3x_Vector(A, C));
 }
 
-double g3x_ProdScal2P1V(G3Xpoint A, G3Xpoint B, G3Xvector U) { return g3x_ProdScal(g3x_Vector(A, B), U); }
+double g3x_ProdScal2P1V(G3Xpoint A, G3Xpoint B, G3Xvector U) {
+  return g3x_ProdScal(g3x_Vector(A, B), U);
+}
 
-G3Xvector g3x_ProdVect2P1V(G3Xpoint A, G3Xpoint B, G3Xvector U) { return g3x_ProdVect(g3x_Vector(A, B), U); }
+G3Xvector g3x_ProdVect2P1V(G3Xpoint A, G3Xpoint B, G3Xvector U) {
+  return g3x_ProdVect(g3x_Vector(A, B), U);
+}
 
-G3Xvector g3x_ProdVect1V2P(G3Xvector U, G3Xpoint A, G3Xpoint B) { return g3x_ProdVect(U, g3x_Vector(A, B)); }
+G3Xvector g3x_ProdVect1V2P(G3Xvector U, G3Xpoint A, G3Xpoint B) {
+  return g3x_ProdVect(U, g3x_Vector(A, B));
+}
 
 G3Xvector g3x_NormalVector(G3Xvector U) {
   g3x_Normalize(&U);
@@ -161,9 +166,7 @@ double g3x_Radsin(double rad) {
 }
 
 double g3x_Degcos(double deg) { return lut(halfDegrees(deg * 2.0)).c; }
-double g3x_Degsin(double deg) {
-  return (deg < 0.0 ? -1.0 : 1.0) * lut(halfDegrees(deg * 2.0)).s;
-}
+double g3x_Degsin(double deg) { return (deg < 0.0 ? -1.0 : 1.0) * lut(halfDegrees(deg * 2.0)).s; }
 
 void g3x_Vertex3dv(G3Xpoint P) { glVertex3d(P.x, P.y, P.z); }
 

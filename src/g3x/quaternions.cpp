@@ -25,12 +25,14 @@ void g3x_QuatIdentity(G3Xquat A) { (void)A; }
 G3Xquat g3x_QuatSet(double r, G3Xvector v) { return make(r, v.x, v.y, v.z); }
 G3Xquat g3x_QuatSet4(double r, double x, double y, double z) { return make(r, x, y, z); }
 
-G3Xquat g3x_QuatAdd(G3Xquat A, G3Xquat B) { return make(A.r + B.r, A.v.x + B.v.x, A.v.y + B.v.y, A.v.z + B.v.z); }
+G3Xquat g3x_QuatAdd(G3Xquat A, G3Xquat B) {
+  return make(A.r + B.r, A.v.x + B.v.x, A.v.y + B.v.y, A.v.z + B.v.z);
+}
 
 G3Xquat g3x_QuatProd(G3Xquat A, G3Xquat B) {
   const G3Xvector w = g3x_ProdVect(A.v, B.v);
-  return make(A.r * B.r - g3x_ProdScal(A.v, B.v), A.r * B.v.x + B.r * A.v.x + w.x, A.r * B.v.y + B.r * A.v.y + w.y,
-              A.r * B.v.z + B.r * A.v.z + w.z);
+  return make(A.r * B.r - g3x_ProdScal(A.v, B.v), A.r * B.v.x + B.r * A.v.x + w.x,
+              A.r * B.v.y + B.r * A.v.y + w.y, A.r * B.v.z + B.r * A.v.z + w.z);
 }
 
 G3Xquat g3x_QuatConj(G3Xquat A) { return make(A.r, -A.v.x, -A.v.y, -A.v.z); }
@@ -38,7 +40,9 @@ G3Xquat g3x_QuatConj(G3Xquat A) { return make(A.r, -A.v.x, -A.v.y, -A.v.z); }
 double g3x_QuatSqrNorm(G3Xquat A) { return A.r * A.r + g3x_SqrNorm(A.v); }
 double g3x_QuatNorm(G3Xquat A) { return std::sqrt(g3x_QuatSqrNorm(A)); }
 
-G3Xquat g3x_QuatScalMap(G3Xquat A, double a) { return make(a * A.r, a * A.v.x, a * A.v.y, a * A.v.z); }
+G3Xquat g3x_QuatScalMap(G3Xquat A, double a) {
+  return make(a * A.r, a * A.v.x, a * A.v.y, a * A.v.z);
+}
 
 G3Xquat g3x_QuatNormalize(G3Xquat A) {
   const double n = g3x_QuatNorm(A);
@@ -72,11 +76,13 @@ void g3x_QuatToHmat(G3Xquat A, G3Xhmat M) {
 }
 
 void g3x_QuatPrint(G3Xquat A) {
-  std::fprintf(stderr, "Quaternion : [%f|(%f,%f,%f)] ||Q||=%f\n", A.r, A.v.x, A.v.y, A.v.z, g3x_QuatNorm(A));
+  std::fprintf(stderr, "Quaternion : [%f|(%f,%f,%f)] ||Q||=%f\n", A.r, A.v.x, A.v.y, A.v.z,
+               g3x_QuatNorm(A));
 }
 
 G3Xcoord g3x_QuatRot2(G3Xquat Qrot, G3Xcoord src) {
-  const G3Xquat p = g3x_QuatProd(g3x_QuatProd(Qrot, make(0, src.x, src.y, src.z)), g3x_QuatInv(Qrot));
+  const G3Xquat p =
+      g3x_QuatProd(g3x_QuatProd(Qrot, make(0, src.x, src.y, src.z)), g3x_QuatInv(Qrot));
   return p.v;
 }
 

@@ -43,7 +43,8 @@ void releaseDisplay(EGLDisplay d) {
 class EglContext : public Context {
  public:
   // Takes over the display acquired for the context.
-  EglContext(EGLDisplay d, EGLContext c, std::string kind) : display_(d), context_(c), kind_(kind) {}
+  EglContext(EGLDisplay d, EGLContext c, std::string kind)
+      : display_(d), context_(c), kind_(kind) {}
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
@@ -79,8 +80,13 @@ EGLContext makeContext(EGLDisplay d, Profile profile) {
   if (!eglBindAPI(EGL_OPENGL_API)) return EGL_NO_CONTEXT;
   const EGLint bit = profile == Profile::Core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
                                               : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
-  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                            EGL_CONTEXT_OPENGL_PROFILE_MASK, bit, EGL_NONE};
+  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                            3,
+                            EGL_CONTEXT_MINOR_VERSION,
+                            3,
+                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                            bit,
+                            EGL_NONE};
   EGLContext c = eglCreateContext(d, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
   if (c == EGL_NO_CONTEXT) return c;
   if (!eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) {
@@ -103,7 +109,8 @@ std::unique_ptr<Context> tryDisplay(EGLDisplay d, const std::string& kind, Profi
 
 std::unique_ptr<Context> tryDevices(Profile profile) {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (!hasExtension(client, "EGL_EXT_platform_device") || !epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_device_enumeration"))
+  if (!hasExtension(client, "EGL_EXT_platform_device") ||
+      !epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_device_enumeration"))
     return nullptr;
   EGLint n = 0;
   if (!eglQueryDevicesEXT(0, nullptr, &n) || n <= 0) return nullptr;
@@ -113,7 +120,8 @@ std::unique_ptr<Context> tryDevices(Profile profile) {
     // Mesa lists its software rasteriser as a device too: leave it to the surfaceless path.
     const char* ext = eglQueryDeviceStringEXT(dev, EGL_EXTENSIONS);
     if (hasExtension(ext, "EGL_MESA_device_software")) continue;
-    auto ctx = tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, dev, nullptr), "EGL device", profile);
+    auto ctx = tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, dev, nullptr),
+                          "EGL device", profile);
     if (ctx) return ctx;
   }
   return nullptr;
@@ -122,8 +130,9 @@ std::unique_ptr<Context> tryDevices(Profile profile) {
 std::unique_ptr<Context> trySurfaceless(Profile profile) {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!hasExtension(client, "EGL_MESA_platform_surfaceless")) return nullptr;
-  return tryDisplay(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
-                    "EGL surfaceless", profile);
+  return tryDisplay(
+      eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
+      "EGL surfaceless", profile);
 }
 
 }  // namespace
@@ -133,8 +142,7 @@ std::unique_ptr<Context> createHeadlessContext(Profile profile) {
   const std::string f = force ? force : "";
   if (!f.empty() && f != "device" && f != "surfaceless")
     throw GlError("ILLUM_EGL_PLATFORM must be \"device\" or \"surfaceless\", got \"" + f + "\"");
-  if (!epoxy_has_egl())
-    throw GlError("no EGL library found (install libegl1 and libegl-mesa0)");
+  if (!epoxy_has_egl()) throw GlError("no EGL library found (install libegl1 and libegl-mesa0)");
   std::unique_ptr<Context> ctx;
   if (f != "surfaceless") ctx = tryDevices(profile);
   if (!ctx && f != "device") ctx = trySurfaceless(profile);

@@ -9,14 +9,14 @@
 
 #include "gl/mesh_topology.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <glm/geometric.hpp>
 #include <memory>
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 #include <unordered_map>
 #include <vector>
 
@@ -38,7 +38,8 @@ class Parts {
  public:
   explicit Parts(std::size_t n) : parent_(new std::atomic<std::uint32_t>[n]) {
     tbb::parallel_for(Range(0, n), [&](const Range& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) parent_[i].store(static_cast<std::uint32_t>(i), std::memory_order_relaxed);
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+        parent_[i].store(static_cast<std::uint32_t>(i), std::memory_order_relaxed);
     });
   }
   std::uint32_t root(std::uint32_t i) {
@@ -46,7 +47,8 @@ class Parts {
       std::uint32_t p = parent_[i].load(std::memory_order_relaxed);
       if (p == i) return i;
       const std::uint32_t g = parent_[p].load(std::memory_order_relaxed);
-      if (g != p) parent_[i].compare_exchange_weak(p, g, std::memory_order_relaxed);  // path halving
+      if (g != p)
+        parent_[i].compare_exchange_weak(p, g, std::memory_order_relaxed);  // path halving
       i = g;
     }
   }
@@ -74,16 +76,20 @@ struct HalfEdge {
 // exactly one partner. Sorted along a generic direction, partners lie within a small window.
 bool pairSeams(const Mesh& m, const std::vector<HalfEdge>& open, float eps, Parts& parts) {
   const glm::vec3 dir(0.5773f, 0.6178f, 0.5335f);  // no axis-aligned ties
-  auto key = [&](const HalfEdge& e) { return glm::dot(dir, m.positions[e.from] + m.positions[e.to]); };
+  auto key = [&](const HalfEdge& e) {
+    return glm::dot(dir, m.positions[e.from] + m.positions[e.to]);
+  };
   std::vector<std::pair<float, std::uint32_t>> order(open.size());
-  for (std::size_t i = 0; i < open.size(); ++i) order[i] = {key(open[i]), static_cast<std::uint32_t>(i)};
+  for (std::size_t i = 0; i < open.size(); ++i)
+    order[i] = {key(open[i]), static_cast<std::uint32_t>(i)};
   std::sort(order.begin(), order.end());
   const float window = 2.0f * eps * (dir.x + dir.y + dir.z) * 1.01f;
   std::vector<int> partners(open.size(), 0);
   std::size_t work = 0;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const HalfEdge& e = open[order[i].second];
-    for (std::size_t j = i + 1; j < order.size() && order[j].first - order[i].first <= window; ++j) {
+    for (std::size_t j = i + 1; j < order.size() && order[j].first - order[i].first <= window;
+         ++j) {
       if (++work > 50'000'000) return false;  // pathological: give up (no culling)
       const HalfEdge& f = open[order[j].second];
       if (coincident(m.positions[e.from], m.positions[f.to], eps) &&
@@ -133,16 +139,19 @@ bool boundsSolid(const Mesh& m) {
   tbb::parallel_for(Range(0, nt), [&](const Range& r) {
     for (std::size_t t = r.begin(); t != r.end(); ++t)
       if (keep[t])
-        for (int k = 0; k < 3; ++k) start[m.triangles[t][k]].fetch_add(1, std::memory_order_relaxed);
+        for (int k = 0; k < 3; ++k)
+          start[m.triangles[t][k]].fetch_add(1, std::memory_order_relaxed);
   });
   std::uint32_t sum = 0;
-  for (std::size_t v = 0; v <= nv; ++v) start[v].store(sum += start[v].load(std::memory_order_relaxed), std::memory_order_relaxed);
+  for (std::size_t v = 0; v <= nv; ++v)
+    start[v].store(sum += start[v].load(std::memory_order_relaxed), std::memory_order_relaxed);
   const std::unique_ptr<std::uint32_t[]> around(new std::uint32_t[sum]);
   tbb::parallel_for(Range(0, nt), [&](const Range& r) {
     for (std::size_t t = r.begin(); t != r.end(); ++t)
       if (keep[t])
         for (int k = 0; k < 3; ++k)
-          around[start[m.triangles[t][k]].fetch_sub(1, std::memory_order_relaxed) - 1] = static_cast<std::uint32_t>(t);
+          around[start[m.triangles[t][k]].fetch_sub(1, std::memory_order_relaxed) - 1] =
+              static_cast<std::uint32_t>(t);
   });
 
   // Each edge a→b must be met once more, as b→a, among the triangles around a; met again
@@ -172,9 +181,12 @@ bool boundsSolid(const Mesh& m) {
             }
           }
         }
-        if (same > 0 || reverse > 1) broken = true;
-        else if (reverse == 0) open.push_back({a, b, static_cast<std::uint32_t>(t)});
-        else if (partner > t) parts.join(static_cast<std::uint32_t>(t), partner);
+        if (same > 0 || reverse > 1)
+          broken = true;
+        else if (reverse == 0)
+          open.push_back({a, b, static_cast<std::uint32_t>(t)});
+        else if (partner > t)
+          parts.join(static_cast<std::uint32_t>(t), partner);
       }
     }
   });
@@ -193,7 +205,8 @@ bool boundsSolid(const Mesh& m) {
     for (std::size_t t = r.begin(); t != r.end(); ++t) {
       if (!keep[t]) continue;
       const glm::uvec3 v = m.triangles[t];
-      const glm::dvec3 a = glm::dvec3(m.positions[v.x]) - centre, b = glm::dvec3(m.positions[v.y]) - centre,
+      const glm::dvec3 a = glm::dvec3(m.positions[v.x]) - centre,
+                       b = glm::dvec3(m.positions[v.y]) - centre,
                        c = glm::dvec3(m.positions[v.z]) - centre;
       vol[parts.root(static_cast<std::uint32_t>(t))] += glm::dot(a, glm::cross(b, c)) / 6.0;
     }

@@ -58,8 +58,9 @@ Mesh sphereProxy() {
 }
 
 struct Renderer::Impl {
-  std::array<ModelPrograms, glsl::ILLUM_MODEL_COUNT> programs{};  // by Model, each built the first time it is drawn (programs.h)
-  Model model = Model::Course;              // of the frame being drawn
+  std::array<ModelPrograms, glsl::ILLUM_MODEL_COUNT>
+      programs{};               // by Model, each built the first time it is drawn (programs.h)
+  Model model = Model::Course;  // of the frame being drawn
   bool findSolids = true;
   // The frame model's programs, built if needed.
   ModelPrograms& current() {
@@ -75,21 +76,21 @@ struct Renderer::Impl {
 
   GLuint overlayProgram = 0;
   GLint overlayClip = -1, overlayPointSize = -1;
-  GpuMesh proxy;         // impostor proxy of exact spheres (sphereProxy)
-  GpuMesh gouraudSphere; // stands in for exact spheres in per-vertex mode
+  GpuMesh proxy;          // impostor proxy of exact spheres (sphereProxy)
+  GpuMesh gouraudSphere;  // stands in for exact spheres in per-vertex mode
   int gouraudResolution = 0;
-  std::vector<GpuMesh> meshes;            // uploaded meshes, indexed by MeshHandle::id
-  std::vector<MeshHandle> sceneMeshes;    // setScene's handle per object (-1 for spheres)
-  Overlay sceneOverlay;                   // the scene's own overlays, expanded by setScene
-  DrawOptions options;                    // of the frame being drawn
+  std::vector<GpuMesh> meshes;          // uploaded meshes, indexed by MeshHandle::id
+  std::vector<MeshHandle> sceneMeshes;  // setScene's handle per object (-1 for spheres)
+  Overlay sceneOverlay;                 // the scene's own overlays, expanded by setScene
+  DrawOptions options;                  // of the frame being drawn
   glm::mat4 clipFromWorld{1.0f};
   glm::vec3 eye{0.0f}, forward{0.0f, 0.0f, -1.0f};  // the frame's camera
   float nearPlane = 0.0f;
-  int culled = 0;  // draws of this frame that culled back faces
-  std::size_t submitted = 0;  // mesh triangles handed to GL this frame
-  bool software = false;      // the context is a software rasteriser
-  bool multisampled = false;  // the frame's framebuffer has sample buffers
-  const LitProgram* bound = nullptr;      // the program in use
+  int culled = 0;                     // draws of this frame that culled back faces
+  std::size_t submitted = 0;          // mesh triangles handed to GL this frame
+  bool software = false;              // the context is a software rasteriser
+  bool multisampled = false;          // the frame's framebuffer has sample buffers
+  const LitProgram* bound = nullptr;  // the program in use
   GLuint overlayVao = 0, overlayVbo = 0;
   std::size_t overlayCapacity = 0;
   std::array<glm::vec3, kMaxLights> lp{}, la{}, ld{}, ls{};
@@ -162,9 +163,12 @@ struct Renderer::Impl {
   bool cpuCulled(const GpuMesh& mesh) const {
     if (options.wireframe || multisampled || mesh.triangles.empty()) return false;
     switch (options.cpuCulling) {
-      case CpuCulling::Always: return true;
-      case CpuCulling::Never: return false;
-      case CpuCulling::Auto: break;
+      case CpuCulling::Always:
+        return true;
+      case CpuCulling::Never:
+        return false;
+      case CpuCulling::Auto:
+        break;
     }
     return software && mesh.triangles.size() >= kCpuCullMinTriangles;
   }
@@ -225,7 +229,8 @@ Renderer::Renderer(bool findSolids) : impl_(std::make_unique<Impl>()) {
   r.findSolids = findSolids;
   const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   const std::string name = renderer ? renderer : "";
-  r.software = name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos ||
+  r.software = name.find("llvmpipe") != std::string::npos ||
+               name.find("softpipe") != std::string::npos ||
                name.find("SwiftShader") != std::string::npos;
   r.current();  // the default model's programs: a broken shader shows here
   r.overlayProgram = buildProgram("overlay", assembleStage(embedded::overlay_vert, false),
@@ -285,7 +290,8 @@ Renderer::MeshHandle Renderer::uploadMesh(const Mesh& mesh) {
 
 void Renderer::releaseMesh(MeshHandle h) {
   Impl& r = *impl_;
-  if (h.id >= 0 && static_cast<std::size_t>(h.id) < r.meshes.size()) r.meshes[static_cast<std::size_t>(h.id)].release();
+  if (h.id >= 0 && static_cast<std::size_t>(h.id) < r.meshes.size())
+    r.meshes[static_cast<std::size_t>(h.id)].release();
 }
 
 void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
@@ -404,15 +410,20 @@ void Renderer::drawOverlay(const Scene& scene, const Overlay& ov, const DrawOpti
     glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_DYNAMIC_DRAW);
     r.overlayCapacity = n;
   }
-  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(ov.lines.size() * sizeof(OverlayVertex)),
+  glBufferSubData(GL_ARRAY_BUFFER, 0,
+                  static_cast<GLsizeiptr>(ov.lines.size() * sizeof(OverlayVertex)),
                   ov.lines.data());
   glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(ov.lines.size() * sizeof(OverlayVertex)),
-                  static_cast<GLsizeiptr>(ov.points.size() * sizeof(OverlayVertex)), ov.points.data());
-  if (ov.onTop) glDisable(GL_DEPTH_TEST);
-  else glEnable(GL_DEPTH_TEST), glDepthFunc(GL_LEQUAL);
+                  static_cast<GLsizeiptr>(ov.points.size() * sizeof(OverlayVertex)),
+                  ov.points.data());
+  if (ov.onTop)
+    glDisable(GL_DEPTH_TEST);
+  else
+    glEnable(GL_DEPTH_TEST), glDepthFunc(GL_LEQUAL);
   glEnable(GL_PROGRAM_POINT_SIZE);
   glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(ov.lines.size()));
-  glDrawArrays(GL_POINTS, static_cast<GLint>(ov.lines.size()), static_cast<GLsizei>(ov.points.size()));
+  glDrawArrays(GL_POINTS, static_cast<GLint>(ov.lines.size()),
+               static_cast<GLsizei>(ov.points.size()));
   glDisable(GL_PROGRAM_POINT_SIZE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -426,8 +437,14 @@ std::vector<std::string> glOmissions(const Scene& scene) {
     detailed = detailed || obj.material.hasDetail();
   }
   std::vector<std::string> notes;
-  if (traced) notes.push_back("the OpenGL renderer draws the local model only; shadows, mirrors and refraction need the CPU renderer");
-  if (detailed) notes.push_back("the OpenGL renderer draws the materials' plain colours; textures, bump and normal maps need the CPU renderer");
+  if (traced)
+    notes.push_back(
+        "the OpenGL renderer draws the local model only; shadows, mirrors and refraction need the "
+        "CPU renderer");
+  if (detailed)
+    notes.push_back(
+        "the OpenGL renderer draws the materials' plain colours; textures, bump and normal maps "
+        "need the CPU renderer");
   return notes;
 }
 

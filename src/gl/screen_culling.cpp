@@ -35,10 +35,11 @@ constexpr float kSure = 1.0f / 128.0f;
 // How far outside a triangle (and its bounding box) every pixel centre must lie for it to be
 // dropped: the rounding above plus the rasteriser's snapping, with room to spare.
 constexpr float kMargin = 1.0f / 32.0f;
-constexpr std::size_t kChunk = 8192;      // triangles per task; kept in order chunk by chunk
-constexpr std::size_t kMaxChunks = 64;    // tasks per parallel pass (their counts on the stack)
+constexpr std::size_t kChunk = 8192;    // triangles per task; kept in order chunk by chunk
+constexpr std::size_t kMaxChunks = 64;  // tasks per parallel pass (their counts on the stack)
 
-ScreenCullScratch::Vertex classify(const glm::vec4& c, const glm::vec4& m, float halfW, float halfH) {
+ScreenCullScratch::Vertex classify(const glm::vec4& c, const glm::vec4& m, float halfW,
+                                   float halfH) {
   // c: clip coordinates; m: bound of the magnitudes summed into each (|A|·|p|).
   const float ex = kRound * m.x, ey = kRound * m.y, ez = kRound * m.z, ew = kRound * m.w;
   ScreenCullScratch::Vertex v{0.0f, 0.0f, 0u, 0u};
@@ -54,7 +55,8 @@ ScreenCullScratch::Vertex classify(const glm::vec4& c, const glm::vec4& m, float
   // |d(x/w)| ≤ (ex + |x/w|·ew) / (w − ew), in NDC; times half the viewport in pixels.
   const float errX = (ex + std::fabs(nx) * ew) / (c.w - ew) * halfW;
   const float errY = (ey + std::fabs(ny) * ew) / (c.w - ew) * halfH;
-  if (!(errX <= kSure && errY <= kSure) || !(std::fabs(nx) <= 16.0f && std::fabs(ny) <= 16.0f)) return v;
+  if (!(errX <= kSure && errY <= kSure) || !(std::fabs(nx) <= 16.0f && std::fabs(ny) <= 16.0f))
+    return v;
   v.x = (nx + 1.0f) * halfW;  // window coordinates, as glViewport(0, 0, W, H) maps NDC
   v.y = (ny + 1.0f) * halfH;
   v.sure = 1u;
@@ -86,8 +88,10 @@ bool dropped(const ScreenCullScratch::Vertex& a, const ScreenCullScratch::Vertex
   const float tolerance = 0.05f * ((x1 - x0) + (y1 - y0)) + 0.002f;
   if (cullWinding != 0 && static_cast<float>(cullWinding) * area2 < -tolerance) return true;
   // Pixel centres i + 0.5 with 0 ≤ i < W inside [x0 − margin, x1 + margin]: none → no fragment.
-  const int i0 = std::max(ceilInt(x0 - kMargin - 0.5f), 0), i1 = std::min(floorInt(x1 + kMargin - 0.5f), width - 1);
-  const int j0 = std::max(ceilInt(y0 - kMargin - 0.5f), 0), j1 = std::min(floorInt(y1 + kMargin - 0.5f), height - 1);
+  const int i0 = std::max(ceilInt(x0 - kMargin - 0.5f), 0),
+            i1 = std::min(floorInt(x1 + kMargin - 0.5f), width - 1);
+  const int j0 = std::max(ceilInt(y0 - kMargin - 0.5f), 0),
+            j1 = std::min(floorInt(y1 + kMargin - 0.5f), height - 1);
   // The few pixel centres of a small triangle's box: dropped when none lies inside the
   // triangle widened by kMargin (each edge line moved out by that distance: E ≥ −margin·|e|,
   // compared squared). Slivers whose winding is uncertain are kept.
@@ -130,7 +134,8 @@ void classifyVertices(const std::vector<glm::vec3>& positions, const ScreenCullO
   if (zero)
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) absA[c][r] = std::fabs(A[c][r]);
-  const float halfW = 0.5f * static_cast<float>(o.width), halfH = 0.5f * static_cast<float>(o.height);
+  const float halfW = 0.5f * static_cast<float>(o.width),
+              halfH = 0.5f * static_cast<float>(o.height);
   if (scratch.vertices.size() != positions.size()) scratch.vertices.resize(positions.size());
   end = std::min(end, positions.size());
   if (begin >= end) return;
@@ -143,15 +148,17 @@ void classifyVertices(const std::vector<glm::vec3>& positions, const ScreenCullO
   });
 }
 
-std::size_t keepTriangles(const std::vector<glm::uvec3>& triangles, std::size_t begin, std::size_t end,
-                          const ScreenCullOptions& o, const ScreenCullScratch& scratch, glm::uvec3* kept) {
+std::size_t keepTriangles(const std::vector<glm::uvec3>& triangles, std::size_t begin,
+                          std::size_t end, const ScreenCullOptions& o,
+                          const ScreenCullScratch& scratch, glm::uvec3* kept) {
   end = std::min(end, triangles.size());
   if (begin >= end) return 0;
   const std::size_t n = end - begin, chunks = (n + kChunk - 1) / kChunk;
   if (chunks > kMaxChunks) {  // longer ranges: piece by piece, each in parallel
     std::size_t total = 0;
     for (std::size_t b = begin; b < end; b += kMaxChunks * kChunk)
-      total += keepTriangles(triangles, b, std::min(end, b + kMaxChunks * kChunk), o, scratch, kept + total);
+      total += keepTriangles(triangles, b, std::min(end, b + kMaxChunks * kChunk), o, scratch,
+                             kept + total);
     return total;
   }
   std::array<std::size_t, kMaxChunks> chunkKept{};
@@ -176,7 +183,8 @@ std::size_t keepTriangles(const std::vector<glm::uvec3>& triangles, std::size_t 
   std::size_t total = 0;
   for (std::size_t k = 0; k < chunks; ++k) {
     const std::size_t c = chunkKept[k];
-    if (total != k * kChunk && c > 0) std::memmove(kept + total, kept + k * kChunk, c * sizeof(glm::uvec3));
+    if (total != k * kChunk && c > 0)
+      std::memmove(kept + total, kept + k * kChunk, c * sizeof(glm::uvec3));
     total += c;
   }
   return total;

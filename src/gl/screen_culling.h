@@ -19,7 +19,7 @@ struct ScreenCullOptions {
   /// |projection · view| · |model| (entrywise absolute values): bounds the rounding of the
   /// shader's two products; left zero, |clipFromObject| is used.
   glm::mat4 clipFromObjectAbs{0.0f};
-  int width = 0, height = 0;       ///< the viewport, in pixels (single-sampled)
+  int width = 0, height = 0;  ///< the viewport, in pixels (single-sampled)
   /// Which faces GL culls: 0 none (two-sided), +1 the clockwise ones in window coordinates
   /// (glFrontFace(GL_CCW) + glCullFace(GL_BACK)), −1 the counter-clockwise ones (GL_CW).
   int cullWinding = 0;
@@ -28,9 +28,9 @@ struct ScreenCullOptions {
 /// Scratch memory of cullTriangles, kept between frames so that a frame allocates nothing.
 struct ScreenCullScratch {
   struct Vertex {
-    float x, y;           ///< window coordinates (pixels, y up), when `sure`
-    std::uint32_t out;    ///< the clip planes the vertex is surely outside of (6 bits)
-    std::uint32_t sure;   ///< 1 when w > 0 and x, y are known to 1/128 pixel
+    float x, y;          ///< window coordinates (pixels, y up), when `sure`
+    std::uint32_t out;   ///< the clip planes the vertex is surely outside of (6 bits)
+    std::uint32_t sure;  ///< 1 when w > 0 and x, y are known to 1/128 pixel
   };
   std::vector<Vertex> vertices;  ///< per vertex, by classifyVertices
 };
@@ -57,7 +57,8 @@ void classifyVertices(const std::vector<glm::vec3>& positions, const ScreenCullO
 /// The second step, for triangles [begin, end): writes those kept, in order, into
 /// kept[0, n) and returns n (kept must hold end − begin entries). Reads `scratch` only, so
 /// several ranges may run at once (the renderer culls the next range while it draws one).
-std::size_t keepTriangles(const std::vector<glm::uvec3>& triangles, std::size_t begin, std::size_t end,
-                          const ScreenCullOptions& o, const ScreenCullScratch& scratch, glm::uvec3* kept);
+std::size_t keepTriangles(const std::vector<glm::uvec3>& triangles, std::size_t begin,
+                          std::size_t end, const ScreenCullOptions& o,
+                          const ScreenCullScratch& scratch, glm::uvec3* kept);
 
 }  // namespace illum

@@ -34,8 +34,10 @@ std::string oneLine(const std::string& log) {
   int more = 0;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    if (first.empty()) first = line;
-    else ++more;
+    if (first.empty())
+      first = line;
+    else
+      ++more;
   }
   if (more > 0) first += " (+" + std::to_string(more) + " more lines)";
   return first;
@@ -70,7 +72,8 @@ GLuint compile(const std::string& name, GLenum type, const std::string& src) {
 
 }  // namespace
 
-GLuint buildProgram(const std::string& name, const std::string& vertex, const std::string& fragment) {
+GLuint buildProgram(const std::string& name, const std::string& vertex,
+                    const std::string& fragment) {
   const GLuint vs = compile(name, GL_VERTEX_SHADER, vertex);
   GLuint fs = 0;
   try {

@@ -19,14 +19,15 @@
 
 #include "illum/error.h"
 #include "illum/io/output_file.h"
-#include "input_file.h"
 #include "illum/io/png_writer.h"
+#include "input_file.h"
 
 namespace illum {
 namespace {
 // stb_image_write's callback: appends to a string.
 void appendCallback(void* ctx, void* data, int size) {
-  static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+  static_cast<std::string*>(ctx)->append(static_cast<const char*>(data),
+                                         static_cast<std::size_t>(size));
 }
 }  // namespace
 
@@ -42,7 +43,8 @@ void writePng(const Image8& img, const std::string& path) {
 
 void writeJpeg(const Image8& img, const std::string& path, int quality) {
   std::string bytes;
-  if (!stbi_write_jpg_to_func(appendCallback, &bytes, img.width, img.height, 3, img.rgb.data(), quality))
+  if (!stbi_write_jpg_to_func(appendCallback, &bytes, img.width, img.height, 3, img.rgb.data(),
+                              quality))
     throw InputError(path + ": cannot write file: JPEG encoding failed");
   writeFileAtomically(path, bytes);
 }
@@ -75,7 +77,6 @@ Texture loadImageTexture(const std::string& path) {
 namespace {
 
 using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
-
 
 // The most pixels a byte of an image file can encode, compressed (see readImageFile).
 constexpr std::uint64_t kMaxPixelsPerByte = 2048;
@@ -126,8 +127,8 @@ int pnmGet(std::FILE* f, int& line) {
 // The next number of a PNM header (comments from '#' to the end of a line skipped), or a
 // message naming `what`; `at` is set to its line. The single blank after it is consumed, as
 // the format says.
-int pnmNumber(std::FILE* f, const std::string& path, int& line, const char* what, long lo,
-              long hi, int& at) {
+int pnmNumber(std::FILE* f, const std::string& path, int& line, const char* what, long lo, long hi,
+              int& at) {
   int c = pnmGet(f, line);
   for (;;) {
     if (c == '#') {
@@ -273,8 +274,8 @@ Image8 readImageFile(const std::string& path) {
   int lw = 0, lh = 0;
   unsigned char* data = stbi_load_from_file(f, &lw, &lh, &channels, 3);
   if (!data)
-    throw InputError(path + ": cannot read image: corrupt or truncated data (stb_image: " +
-                     stbReason() + ")");
+    throw InputError(
+        path + ": cannot read image: corrupt or truncated data (stb_image: " + stbReason() + ")");
   const std::unique_ptr<unsigned char, void (*)(void*)> owned(data, stbi_image_free);
   if (lw != iw || lh != ih)
     throw InputError(path + ": cannot read image: its header says " + sizeText(iw, ih) +

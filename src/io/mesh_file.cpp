@@ -53,8 +53,8 @@ __attribute__((visibility("default"))) void aiAssertViolation(const char* expres
   std::string where = file ? file : "?";
   where = where.substr(where.find_last_of('/') + 1);
   throw illum::BackendError(std::string("assimp failed its internal check \"") +
-                           (expression ? expression : "?") + "\" (" + where + ":" +
-                           std::to_string(line) + ")");
+                            (expression ? expression : "?") + "\" (" + where + ":" +
+                            std::to_string(line) + ")");
 }
 }  // namespace Assimp
 
@@ -286,7 +286,6 @@ void checkDeclaredCounts(const std::string& path, const std::string& ext, const 
                        std::to_string(fileSize));
   }
 }
-
 
 // The first bytes of a file, where the headers are.
 constexpr std::size_t kHeadBytes = 65536;
@@ -958,7 +957,8 @@ std::string parsePlyHeader(const std::string& head, PlyHeader& h, std::uint64_t&
   };
   // assimp takes any file starting with these 3 letters, in any case ("pLy"), for PLY.
   const auto lower = [&head](std::size_t i) {
-    return i < head.size() ? static_cast<char>(std::tolower(static_cast<unsigned char>(head[i]))) : '\0';
+    return i < head.size() ? static_cast<char>(std::tolower(static_cast<unsigned char>(head[i])))
+                           : '\0';
   };
   if (lower(0) != 'p' || lower(1) != 'l' || lower(2) != 'y') return "not a PLY file";
   for (;;) {
@@ -1225,7 +1225,8 @@ void checkPly(const std::string& path, std::FILE* f, const std::string& head) {
   std::uint64_t line = 0;
   const std::string problem = parsePlyHeader(head, h, line);
   // Never left to assimp: it hangs or crashes on headers it half understands.
-  if (problem == "not a PLY file") fail(path, "not a PLY file (it must begin with the line \"ply\")");
+  if (problem == "not a PLY file")
+    fail(path, "not a PLY file (it must begin with the line \"ply\")");
   if (!problem.empty()) {
     if (line) failAt(path, line, problem);
     fail(path, problem);

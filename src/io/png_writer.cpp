@@ -1,7 +1,7 @@
 #include "illum/io/png_writer.h"
 
-#include "illum/parallel.h"
 #include <zlib.h>
+#include "illum/parallel.h"
 
 #include <algorithm>
 #include <cassert>
@@ -22,7 +22,8 @@ void chunk(std::string& out, const char type[4], const std::string& data) {
   const std::size_t start = out.size();
   out.append(type, 4);
   out += data;
-  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(out.data() + start), static_cast<uInt>(out.size() - start));
+  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(out.data() + start),
+                          static_cast<uInt>(out.size() - start));
   put32(out, static_cast<std::uint32_t>(crc));
 }
 
@@ -53,7 +54,8 @@ Band compressBand(const std::uint8_t* rows, const std::uint8_t* above, std::size
   }
   Band band;
   band.length = raw.size();
-  band.adler = adler32(1L, reinterpret_cast<const Bytef*>(raw.data()), static_cast<uInt>(raw.size()));
+  band.adler =
+      adler32(1L, reinterpret_cast<const Bytef*>(raw.data()), static_cast<uInt>(raw.size()));
   z_stream z{};
   if (deflateInit2(&z, 1, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
     throw BackendError("zlib: deflateInit2 failed");
@@ -78,7 +80,8 @@ PngEncoder::PngEncoder(int width, int height, Sink out)
   std::string ihdr;
   put32(ihdr, static_cast<std::uint32_t>(width));
   put32(ihdr, static_cast<std::uint32_t>(height));
-  ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, adaptive filters, no interlace
+  ihdr += std::string("\x08\x02\x00\x00\x00",
+                      5);  // 8 bits, RGB, deflate, adaptive filters, no interlace
   out_("\x89PNG\r\n\x1a\n", 8);
   chunk("IHDR", ihdr);
 }
@@ -98,7 +101,8 @@ void PngEncoder::addRows(const std::uint8_t* rgb, int rows) {
   illum::parallelFor(0, bands, [&](int b) {
     const int y0 = b * kRowsPerBand, y1 = std::min(rows, y0 + kRowsPerBand);
     const std::uint8_t* first = rgb + static_cast<std::size_t>(y0) * stride;
-    const std::uint8_t* above = y0 > 0 ? first - stride : (rowsDone_ > 0 ? lastRow_.data() : nullptr);
+    const std::uint8_t* above =
+        y0 > 0 ? first - stride : (rowsDone_ > 0 ? lastRow_.data() : nullptr);
     out[static_cast<std::size_t>(b)] =
         compressBand(first, above, stride, y1 - y0, rowsDone_ + y1 == height_);
   });
@@ -114,7 +118,8 @@ void PngEncoder::addRows(const std::uint8_t* rgb, int rows) {
     adler_ = adler32_combine(adler_, b.adler, static_cast<z_off_t>(b.length));
   }
   rowsDone_ += rows;
-  lastRow_.assign(rgb + static_cast<std::size_t>(rows - 1) * stride, rgb + static_cast<std::size_t>(rows) * stride);
+  lastRow_.assign(rgb + static_cast<std::size_t>(rows - 1) * stride,
+                  rgb + static_cast<std::size_t>(rows) * stride);
   chunk("IDAT", idat);
 }
 

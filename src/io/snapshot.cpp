@@ -26,11 +26,12 @@ std::string snapshotName(const std::string& name, const std::string& ext) {
   return file;  // all 100 taken: the last one is overwritten, as libg3x's counter wraps
 }
 
-
 std::string saveSnapshot(const Image8& img, const std::string& name, const std::string& ext) {
   const std::string file = snapshotName(name, ext);
-  if (ext == "png") writePng(img, file);
-  else writeJpeg(img, file);
+  if (ext == "png")
+    writePng(img, file);
+  else
+    writeJpeg(img, file);
   return file;
 }
 

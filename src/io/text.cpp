@@ -89,8 +89,8 @@ void drawText(Image& img, const std::string& text, float x, float y, float pixel
     stbtt_GetCodepointHMetrics(&f.info, cp, &advance, &lsb);
     int w = 0, h = 0, xo = 0, yo = 0;
     const float shift = pen - std::floor(pen);
-    unsigned char* bmp = stbtt_GetCodepointBitmapSubpixel(&f.info, scale, scale, shift, 0.0f,
-                                                          cp, &w, &h, &xo, &yo);
+    unsigned char* bmp =
+        stbtt_GetCodepointBitmapSubpixel(&f.info, scale, scale, shift, 0.0f, cp, &w, &h, &xo, &yo);
     const int bx = static_cast<int>(std::floor(pen)) + xo;
     const int by = static_cast<int>(std::lround(y)) + yo;
     for (int j = 0; j < h; ++j)

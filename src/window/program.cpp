@@ -8,11 +8,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "illum/error.h"
-#include "illum/log.h"
 #include "illum/gl/context.h"
 #include "illum/interaction.h"
 #include "illum/io/image_file.h"
 #include "illum/io/snapshot.h"
+#include "illum/log.h"
 #include "illum/primitives.h"
 #include "illum/transform.h"
 #include "illum/window/actions.h"

@@ -41,7 +41,8 @@ TEST(Camera, DefaultsOfTheCourse) {
 }
 
 TEST(Camera, SphericalGivesTheDefaultPosition) {
-  const Camera c = Camera::spherical(kPi / 4, std::asin(1.0f / std::sqrt(3.0f)), 5.0f * std::sqrt(3.0f));
+  const Camera c =
+      Camera::spherical(kPi / 4, std::asin(1.0f / std::sqrt(3.0f)), 5.0f * std::sqrt(3.0f));
   expectVec(c.position, glm::vec3(5.0f), 1e-5f);
   expectVec(c.up, glm::vec3(0, 0, 1));
 }
@@ -91,8 +92,8 @@ TEST(Camera, RayThroughTheTopLeftPixelCentre) {
   c.target = glm::vec3(0.0f, 1.0f, 0.0f);  // looking along +Y, right = +X, up = +Z
   const int W = 100, H = 50;
   const float t = std::tan(glm::radians(20.0f));
-  const glm::vec3 expected = glm::normalize(
-      glm::vec3((-1.0f + 1.0f / W) * t * 2.0f, 1.0f, (1.0f - 1.0f / H) * t));
+  const glm::vec3 expected =
+      glm::normalize(glm::vec3((-1.0f + 1.0f / W) * t * 2.0f, 1.0f, (1.0f - 1.0f / H) * t));
   expectVec(c.pixelRay(0, 0, W, H).direction, expected, 1e-6f);
   // Bottom-right pixel mirrors it.
   const glm::vec3 br = c.pixelRay(W - 1, H - 1, W, H).direction;

@@ -33,9 +33,26 @@ TEST(Decimal, HandPickedValues) {
   EXPECT_EQ(shortestDecimalPortable(0.1), "0.1");
   EXPECT_EQ(shortestDecimalPortable(-0.0), "-0");
   EXPECT_EQ(shortestDecimalPortable(std::numeric_limits<double>::infinity()), "inf");
-  for (double v : {1.5, -2.0, 1200.0, 1e5, 123456.0, 1e300, 1e-5, 0.001, 0.1, -0.0, 5e-324,
-                   std::numeric_limits<double>::max(), std::numeric_limits<double>::min(), 1e22,
-                   1e21, 123456789012345680.0, 0.3, 2.0 / 3.0, 1e-7, 12345e-9})
+  for (double v : {1.5,
+                   -2.0,
+                   1200.0,
+                   1e5,
+                   123456.0,
+                   1e300,
+                   1e-5,
+                   0.001,
+                   0.1,
+                   -0.0,
+                   5e-324,
+                   std::numeric_limits<double>::max(),
+                   std::numeric_limits<double>::min(),
+                   1e22,
+                   1e21,
+                   123456789012345680.0,
+                   0.3,
+                   2.0 / 3.0,
+                   1e-7,
+                   12345e-9})
     EXPECT_EQ(shortestDecimalPortable(v), toChars(v)) << v;
 }
 
@@ -45,7 +62,8 @@ TEST(Decimal, RandomDoublesMatchToChars) {
   std::uniform_int_distribution<int> exponent(-30, 30);
   for (int i = 0; i < 20000; ++i) {
     // Numbers as scene files hold them (short decimals) and arbitrary bit patterns.
-    const double shortOne = std::round(mantissa(rng) * 1000.0) / 1000.0 * std::pow(10.0, exponent(rng));
+    const double shortOne =
+        std::round(mantissa(rng) * 1000.0) / 1000.0 * std::pow(10.0, exponent(rng));
     std::uint64_t bits = rng();
     double any;
     std::memcpy(&any, &bits, sizeof any);

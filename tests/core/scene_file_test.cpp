@@ -13,9 +13,9 @@
 #include <string>
 
 #include "illum/error.h"
+#include "illum/io/scene_files.h"
 #include "illum/primitives.h"
 #include "illum/transform.h"
-#include "illum/io/scene_files.h"
 
 namespace illum {
 namespace {
@@ -482,19 +482,22 @@ TEST(SceneFileErrors, OutOfRange) {
   EXPECT_SCENE_ERROR(R"({"camera": {"fovy": 180}})", 1, 21,
                      "\"fovy\" must be in [0.001,179] degrees, got 180");
   EXPECT_SCENE_ERROR(R"({"camera": {"fovy": 0}})", 1, 21, "\"fovy\" must be in [0.001,179]");
-  EXPECT_SCENE_ERROR(R"({"camera": {"near": 0}})", 1, 21, "\"near\" must be in [1e-06,1e+06] (illum's range of lengths), got 0");
+  EXPECT_SCENE_ERROR(R"({"camera": {"near": 0}})", 1, 21,
+                     "\"near\" must be in [1e-06,1e+06] (illum's range of lengths), got 0");
   EXPECT_SCENE_ERROR(R"({"camera": {"near": 2, "far": 1}})", 1, 31,
                      "\"far\" (1) must be greater than \"near\" (2)");
   EXPECT_SCENE_ERROR(R"({"camera": {"near": 200}})", 1, 21,
                      "\"far\" (100) must be greater than \"near\" (200)");
-  EXPECT_SCENE_ERROR(R"({"camera": {"dist": 0}})", 1, 21, "\"dist\" must be in [1e-06,1e+06] (illum's range of lengths), got 0");
+  EXPECT_SCENE_ERROR(R"({"camera": {"dist": 0}})", 1, 21,
+                     "\"dist\" must be in [1e-06,1e+06] (illum's range of lengths), got 0");
   EXPECT_SCENE_ERROR(R"({"lights": [{"intensity": -1}]})", 1, 27,
                      "\"intensity\" must be in [0,1e+06] (illum's range of light values), got -1");
   EXPECT_SCENE_ERROR(R"({"lights": [{"diffuse": [1, -1, 1]}]})", 1, 29,
                      "\"diffuse[1]\" must be in [0,1e+06] (illum's range of light values), got -1");
   EXPECT_SCENE_ERROR(R"({"background": [0, 0, 1.5]})", 1, 23,
                      "\"background[2]\" must be in [0,1], got 1.5");
-  EXPECT_SCENE_ERROR(R"({"ambient": [-1, 0, 0]})", 1, 14, "\"ambient[0]\" must be in [0,1e+06] (illum's range of light values), got -1");
+  EXPECT_SCENE_ERROR(R"({"ambient": [-1, 0, 0]})", 1, 14,
+                     "\"ambient[0]\" must be in [0,1e+06] (illum's range of light values), got -1");
   EXPECT_SCENE_ERROR(R"({"raytrace": {"depth": -1}})", 1, 24,
                      "\"depth\" must be in [0,1000], got -1");
   EXPECT_SCENE_ERROR(R"({"raytrace": {"samples": 0}})", 1, 26,
@@ -617,7 +620,8 @@ TEST(SceneFileErrors, LoadScene) {
     loadScene(tmpDir());
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(tmpDir() + ": not a regular file (a folder)", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(tmpDir() + ": not a regular file (a folder)", 0), 0u)
+        << e.what();
   }
   // Messages are named by the path as given.
   const std::string bad = tmpDir() + "/bad.json";
@@ -626,10 +630,11 @@ TEST(SceneFileErrors, LoadScene) {
     loadScene(bad);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), bad + ":2:45: \"radius\" must be in [1e-06,1e+06] (illum's range of lengths), got -1");
+    EXPECT_EQ(
+        std::string(e.what()),
+        bad + ":2:45: \"radius\" must be in [1e-06,1e+06] (illum's range of lengths), got -1");
   }
 }
-
 
 TEST(SceneFile, Overlays) {
   const Scene s = parseScene(R"({"overlays": [
@@ -652,7 +657,8 @@ TEST(SceneFile, Overlays) {
 }
 
 TEST(SceneFileErrors, Overlays) {
-  EXPECT_SCENE_ERROR(R"({"overlays": [{"type": "circle"}]})", 1, 24, "unknown overlay type \"circle\"");
+  EXPECT_SCENE_ERROR(R"({"overlays": [{"type": "circle"}]})", 1, 24,
+                     "unknown overlay type \"circle\"");
   EXPECT_SCENE_ERROR(R"({"overlays": [{"type": "line", "from": [0,0,0]}]})", 1, 15, "needs \"to\"");
   EXPECT_SCENE_ERROR(R"({"overlays": [{"from": [0,0,0]}]})", 1, 15, "needs a \"type\"");
   EXPECT_SCENE_ERROR(R"({"overlays": [{"type": "point", "position": [0,0,0], "width": 3}]})", 1, 54,
@@ -680,6 +686,7 @@ TEST(SceneFile, RayTracingKeys) {
   EXPECT_FLOAT_EQ(m.ior, 1.33f);
   EXPECT_TRUE(m.fresnel);
   EXPECT_THROW(parseScene(R"({"lights": [{"radius": -1}]})"), InputError);
-  EXPECT_THROW(parseScene(R"({"objects": [{"shape": "sphere", "material": {"fresnel": 1}}]})"), InputError);
+  EXPECT_THROW(parseScene(R"({"objects": [{"shape": "sphere", "material": {"fresnel": 1}}]})"),
+               InputError);
 }
 }  // namespace illum

@@ -9,8 +9,8 @@
 #include <set>
 #include <utility>
 
-#include "illum/primitives.h"
 #include "illum/cpu/render.h"
+#include "illum/primitives.h"
 
 using namespace illum;
 

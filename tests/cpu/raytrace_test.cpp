@@ -8,11 +8,11 @@
 #include <glm/trigonometric.hpp>
 #include <random>
 
-#include "illum/primitives.h"
-#include "illum/cpu/render.h"
-#include "illum/transform.h"
 #include "cpu/embree_scene.h"
 #include "cpu/optics.h"
+#include "illum/cpu/render.h"
+#include "illum/primitives.h"
+#include "illum/transform.h"
 
 using namespace illum;
 
@@ -31,7 +31,8 @@ Scene shadowScene(Model model) {
   s.camera.position = glm::vec3(3.0f, 0.0f, 2.0f);
   s.lights[0].position = glm::vec3(0.0f, 0.0f, 5.0f);
   s.raytrace.shadows = true;
-  s.objects.push_back(Object::meshObject(makePlane(10.0f, 1), Material(glm::vec3(0.8f, 0.6f, 0.4f), 0.2f, 0.7f, 0.3f, 0.5f)));
+  s.objects.push_back(Object::meshObject(
+      makePlane(10.0f, 1), Material(glm::vec3(0.8f, 0.6f, 0.4f), 0.2f, 0.7f, 0.3f, 0.5f)));
   s.objects.push_back(Object::sphere(glm::vec3(0.0f, 0.0f, 1.0f), 0.5f, Material()));
   return s;
 }
@@ -94,7 +95,8 @@ TEST(Raytrace, GlassSlabKeepsARayParallelToItself) {
   ASSERT_TRUE(embree.intersect(ray, 0.0f, 100.0f, h1));
   glm::vec3 t1, t2;
   ASSERT_TRUE(cpu::refractDirection(d, h1.geometricNormal, 1.0f / 1.5f, t1));
-  ASSERT_TRUE(embree.intersect(Ray{cpu::leaveSurface(h1.position, h1.geometricNormal, t1), t1}, 0.0f, 100.0f, h2));
+  ASSERT_TRUE(embree.intersect(Ray{cpu::leaveSurface(h1.position, h1.geometricNormal, t1), t1},
+                               0.0f, 100.0f, h2));
   EXPECT_NEAR(h2.position.z, -0.1f, 1e-5f);  // the lower face, not the upper one again
   ASSERT_TRUE(cpu::refractDirection(t1, -h2.geometricNormal, 1.5f, t2));
   EXPECT_NEAR(glm::length(t2 - d), 0.0f, 1e-5f);
@@ -126,7 +128,8 @@ TEST(Raytrace, WithTheEffectsOffTheImageIsTheFirstRenderersImage) {
   open.objects.pop_back();
   Scene openShadows = open;
   openShadows.raytrace.shadows = true;
-  EXPECT_EQ(to8bit(render(open, RenderOptions(80, 60))).rgb, to8bit(render(openShadows, RenderOptions(80, 60))).rgb);
+  EXPECT_EQ(to8bit(render(open, RenderOptions(80, 60))).rgb,
+            to8bit(render(openShadows, RenderOptions(80, 60))).rgb);
   // A mirror at depth 0 is its local colour only.
   Scene mirror = s;
   mirror.objects[1].material.reflection = 0.7f;
@@ -151,19 +154,24 @@ TEST(Raytrace, RaysLeavingASphereNeverMeetItAgainAtAnyScale) {
       // A point seen by a ray from outside, then a new direction leaving it outwards, often
       // almost tangent to the surface.
       const glm::vec3 target = c + scale * glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
-      const glm::vec3 from = c + 5.0f * scale * glm::normalize(target - c + 0.3f * scale * glm::vec3(u(rng), u(rng), u(rng)));
+      const glm::vec3 from =
+          c + 5.0f * scale *
+                  glm::normalize(target - c + 0.3f * scale * glm::vec3(u(rng), u(rng), u(rng)));
       cpu::SurfaceHit h;
       if (!embree.intersect(Ray{from, glm::normalize(target - from)}, 0.0f, 1e30f, h)) continue;
-      glm::vec3 tangent = glm::normalize(glm::cross(h.geometricNormal, glm::vec3(u(rng), u(rng), u(rng))));
+      glm::vec3 tangent =
+          glm::normalize(glm::cross(h.geometricNormal, glm::vec3(u(rng), u(rng), u(rng))));
       const float lift = k % 2 ? 1e-4f : 0.3f * (u(rng) + 1.0f);
       const glm::vec3 out = glm::normalize(tangent + lift * h.geometricNormal);
       grazing += lift < 1e-3f;
       cpu::SurfaceHit again;
-      EXPECT_FALSE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, out), out}, 0.0f, 1e30f, again))
+      EXPECT_FALSE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, out), out},
+                                    0.0f, 1e30f, again))
           << "scale " << scale << " sample " << k;
       // Into the sphere: the next hit is the far side, not the same point.
       const glm::vec3 in = -h.geometricNormal;
-      ASSERT_TRUE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, in), in}, 0.0f, 1e30f, again));
+      ASSERT_TRUE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, in), in},
+                                   0.0f, 1e30f, again));
       EXPECT_NEAR(again.t, 2.0f * scale, 1e-3f * scale);
     }
     EXPECT_GT(grazing, 500);
@@ -176,22 +184,28 @@ TEST(Raytrace, RaysLeavingATriangleNeverMeetItAgain) {
   for (float scale : {1e-3f, 1.0f, 1e4f}) {
     Scene s;
     Object plane = Object::meshObject(makePlane(2.0f, 8), Material());
-    plane.worldFromObject = translation(glm::vec3(scale * 5.0f, 0.0f, scale)) * rotation(17.0f, glm::vec3(1, 2, 3)) * scaling(glm::vec3(scale));
+    plane.worldFromObject = translation(glm::vec3(scale * 5.0f, 0.0f, scale)) *
+                            rotation(17.0f, glm::vec3(1, 2, 3)) * scaling(glm::vec3(scale));
     s.objects.push_back(plane);
     const cpu::EmbreeScene embree(s);
     const glm::vec3 n = glm::normalize(glm::mat3(plane.worldFromObject) * glm::vec3(0, 0, 1));
     const glm::vec3 centre(plane.worldFromObject[3]);
     for (int k = 0; k < 2000; ++k) {
-      const glm::vec3 p0 = glm::vec3(plane.worldFromObject * glm::vec4(1.8f * u(rng) - 0.9f, 1.8f * u(rng) - 0.9f, 0.0f, 1.0f));
-      const glm::vec3 from = p0 + scale * (n + 0.5f * glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f));
+      const glm::vec3 p0 =
+          glm::vec3(plane.worldFromObject *
+                    glm::vec4(1.8f * u(rng) - 0.9f, 1.8f * u(rng) - 0.9f, 0.0f, 1.0f));
+      const glm::vec3 from =
+          p0 + scale * (n + 0.5f * glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f));
       cpu::SurfaceHit h;
       if (!embree.intersect(Ray{from, glm::normalize(p0 - from)}, 0.0f, 1e30f, h)) continue;
       // Leave almost in the plane, on the side the ray came from.
-      const glm::vec3 along = glm::normalize(glm::cross(n, glm::vec3(u(rng), u(rng), u(rng)) - 0.5f));
+      const glm::vec3 along =
+          glm::normalize(glm::cross(n, glm::vec3(u(rng), u(rng), u(rng)) - 0.5f));
       const float side = glm::dot(from - centre, n) > 0.0f ? 1.0f : -1.0f;
       const glm::vec3 out = glm::normalize(along + side * 1e-4f * n);
       cpu::SurfaceHit again;
-      EXPECT_FALSE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, out), out}, 0.0f, 1e30f, again))
+      EXPECT_FALSE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, out), out},
+                                    0.0f, 1e30f, again))
           << "scale " << scale << " sample " << k;
     }
   }
@@ -205,14 +219,16 @@ TEST(Raytrace, FacingMirrorsAtDepthZeroAndAtLargeDepth) {
   m.reflection = 0.9f;
   for (float y : {-1.0f, 3.0f}) {  // two parallel mirrors facing each other
     Object wall = Object::meshObject(makePlane(20.0f, 1), m);
-    wall.worldFromObject = translation(glm::vec3(0.0f, y, 0.0f)) * rotation(90.0f, glm::vec3(1, 0, 0));
+    wall.worldFromObject =
+        translation(glm::vec3(0.0f, y, 0.0f)) * rotation(90.0f, glm::vec3(1, 0, 0));
     s.objects.push_back(wall);
   }
   s.lights[0].position = glm::vec3(0.0f, 1.0f, 2.0f);
   for (int depth : {0, 1, 5, 200}) {
     s.raytrace.depth = depth;
     const Image img = render(s, RenderOptions(32, 24));
-    for (const glm::vec3& c : img.pixels) ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z));
+    for (const glm::vec3& c : img.pixels)
+      ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z));
   }
 }
 
@@ -228,7 +244,8 @@ TEST(Raytrace, SoftShadowsAndSupersamplingAreDeterministic) {
   hard.lights[0].radius = 0.0f;
   const Image h = render(hard, RenderOptions(60, 45));
   int differ = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) differ += std::abs(a.pixels[i].x - h.pixels[i].x) > 0.02f;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    differ += std::abs(a.pixels[i].x - h.pixels[i].x) > 0.02f;
   EXPECT_GT(differ, 20);
   RenderOptions ss(60, 45);
   ss.samples = 9;

@@ -37,7 +37,8 @@ struct RefScene {
 };
 
 // Nearest sphere hit along o + t·d with t > tmin (and depth bounds when `clip`).
-const RefSphere* nearest(const RefScene& s, V o, V d, double tmin, double& best, bool clip = false) {
+const RefSphere* nearest(const RefScene& s, V o, V d, double tmin, double& best,
+                         bool clip = false) {
   const V fwd = glm::normalize(s.target - s.eye);
   best = 1e300;
   const RefSphere* hit = nullptr;
@@ -132,16 +133,16 @@ std::string vec(V v) {
 
 std::string toJson(const RefScene& s) {
   std::string j = "{\"camera\": {\"position\": " + vec(s.eye) + ", \"target\": " + vec(s.target) +
-                  ", \"fovy\": " + std::to_string(s.fovy) + ", \"near\": " + std::to_string(s.near) +
-                  ", \"far\": " + std::to_string(s.far) + "},\n\"model\": \"" +
-                  (s.opengl ? "opengl" : "course") + "\", \"background\": " + vec(s.background) +
+                  ", \"fovy\": " + std::to_string(s.fovy) +
+                  ", \"near\": " + std::to_string(s.near) + ", \"far\": " + std::to_string(s.far) +
+                  "},\n\"model\": \"" + (s.opengl ? "opengl" : "course") +
+                  "\", \"background\": " + vec(s.background) +
                   ", \"raytrace\": {\"shadows\": " + (s.shadows ? "true" : "false") +
-                  ", \"depth\": " + std::to_string(s.depth) + "}" +
-                  ",\n\"lights\": [";
+                  ", \"depth\": " + std::to_string(s.depth) + "}" + ",\n\"lights\": [";
   for (std::size_t i = 0; i < s.lights.size(); ++i)
-    j += std::string(i ? "," : "") + "{\"position\": " + vec(s.lights[i].pos) + ", \"ambient\": " +
-         vec(s.lights[i].La) + ", \"diffuse\": " + vec(s.lights[i].Ld) + ", \"specular\": " +
-         vec(s.lights[i].Ls) + "}";
+    j += std::string(i ? "," : "") + "{\"position\": " + vec(s.lights[i].pos) +
+         ", \"ambient\": " + vec(s.lights[i].La) + ", \"diffuse\": " + vec(s.lights[i].Ld) +
+         ", \"specular\": " + vec(s.lights[i].Ls) + "}";
   j += "],\n\"objects\": [";
   for (std::size_t i = 0; i < s.spheres.size(); ++i) {
     const RefSphere& o = s.spheres[i];
@@ -164,7 +165,8 @@ void expectAgreement(const RefScene& s, int W, int H) {
   int within = 0, worst = 0;
   for (int p = 0; p < W * H; ++p) {
     int d = 0;
-    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(img.rgb[p * 3 + k]) - int(ref[p * 3 + k])));
+    for (int k = 0; k < 3; ++k)
+      d = std::max(d, std::abs(int(img.rgb[p * 3 + k]) - int(ref[p * 3 + k])));
     within += d <= 2;
     worst = std::max(worst, d);
   }
@@ -177,15 +179,29 @@ void expectAgreement(const RefScene& s, int W, int H) {
 }  // namespace
 
 TEST(Reference, SpecExampleScene) {
-  RefScene s{V(5), V(0), 40, 1, 100, {{V(5), V(1), V(1), V(1)}},
-             {{V(0), 1, V(1, 0, 0), 0.1, 0.5, 0.5, 0.8}}, V(0), false};
+  RefScene s{V(5),
+             V(0),
+             40,
+             1,
+             100,
+             {{V(5), V(1), V(1), V(1)}},
+             {{V(0), 1, V(1, 0, 0), 0.1, 0.5, 0.5, 0.8}},
+             V(0),
+             false};
   expectAgreement(s, 320, 240);
 }
 
 TEST(Reference, ShineFigureSpheresAndTwoColouredLights) {
-  RefScene s{V(6, -3, 4), V(0, 0, 0.3), 35, 1, 100,
-             {{V(5, 5, 5), V(1), V(1), V(1)}, {V(-4, -2, 3), V(0.2), V(0.3, 0.4, 1.0), V(1, 0.9, 0.5)}},
-             {}, V(0.1, 0.1, 0.15), false};
+  RefScene s{
+      V(6, -3, 4),
+      V(0, 0, 0.3),
+      35,
+      1,
+      100,
+      {{V(5, 5, 5), V(1), V(1), V(1)}, {V(-4, -2, 3), V(0.2), V(0.3, 0.4, 1.0), V(1, 0.9, 0.5)}},
+      {},
+      V(0.1, 0.1, 0.15),
+      false};
   const double shines[4] = {0.2, 0.5, 0.8, 0.99};
   for (int k = 0; k < 4; ++k)
     s.spheres.push_back({V(-3.0 + 2.0 * k, 1.0 - k, 0.0), 0.9, V(0.85, 0.25 + 0.2 * k, 0.15), 0.1,
@@ -195,25 +211,47 @@ TEST(Reference, ShineFigureSpheresAndTwoColouredLights) {
 }
 
 TEST(Reference, OpenGlModel) {
-  RefScene s{V(4, 6, 3), V(0.5, 0, 0), 40, 1, 100, {{V(5, 5, 7.07), V(1), V(1), V(1)}},
-             {{V(0), 1, V(0.2, 0.6, 0.9), 0.2, 0.6, 0.7, 0.3}, {V(2, -1, 0.5), 0.7, V(1, 0.8, 0.1), 0.1, 0.8, 0.4, 0.9}},
-             V(0), true};
+  RefScene s{V(4, 6, 3),
+             V(0.5, 0, 0),
+             40,
+             1,
+             100,
+             {{V(5, 5, 7.07), V(1), V(1), V(1)}},
+             {{V(0), 1, V(0.2, 0.6, 0.9), 0.2, 0.6, 0.7, 0.3},
+              {V(2, -1, 0.5), 0.7, V(1, 0.8, 0.1), 0.1, 0.8, 0.4, 0.9}},
+             V(0),
+             true};
   expectAgreement(s, 320, 240);
 }
 
 TEST(Reference, CameraInsideTheNearPlaneAndFarClip) {
-  RefScene s{V(0, -3, 0.5), V(0, 0, 0), 60, 2.2, 5, {{V(0, -3, 3), V(1), V(1), V(1)}},
-             {{V(0), 1, V(0.9, 0.9, 0.2), 0.1, 0.6, 0.5, 0.5}, {V(0, 4, 0), 1.5, V(0.3, 0.9, 0.3), 0.1, 0.6, 0.5, 0.5}},
-             V(0, 0, 0.3), false};
+  RefScene s{V(0, -3, 0.5),
+             V(0, 0, 0),
+             60,
+             2.2,
+             5,
+             {{V(0, -3, 3), V(1), V(1), V(1)}},
+             {{V(0), 1, V(0.9, 0.9, 0.2), 0.1, 0.6, 0.5, 0.5},
+              {V(0, 4, 0), 1.5, V(0.3, 0.9, 0.3), 0.1, 0.6, 0.5, 0.5}},
+             V(0, 0, 0.3),
+             false};
   expectAgreement(s, 240, 180);
 }
 
 TEST(Reference, ShadowsAndMirrorReflectionsDepth5) {
   // Spheres on a huge "ground" sphere, a mirror ball, two lights: hard shadows and mirror
   // reflections to depth 5 (model.md §8's keys), against the double-precision Whitted above.
-  RefScene s{V(7, 5, 3.5), V(0, 0, 0.6), 40, 1, 100,
+  RefScene s{V(7, 5, 3.5),
+             V(0, 0, 0.6),
+             40,
+             1,
+             100,
              {{V(4, 6, 8), V(1), V(1), V(1)}, {V(-5, 2, 6), V(0.3), V(0.4, 0.4, 0.5), V(0.5)}},
-             {}, V(0.2, 0.3, 0.5), false, true, 5};
+             {},
+             V(0.2, 0.3, 0.5),
+             false,
+             true,
+             5};
   s.spheres.push_back({V(0, 0, -1000), 1000, V(0.8, 0.8, 0.75), 0.15, 0.7, 0.0, 0.2, 0.2});
   s.spheres.push_back({V(0, 0, 1), 1, V(0.9), 0.0, 0.1, 0.6, 0.95, 0.8});
   s.spheres.push_back({V(1.2, 2.2, 0.6), 0.6, V(0.9, 0.15, 0.1), 0.1, 0.7, 0.5, 0.8, 0.0});
@@ -223,8 +261,8 @@ TEST(Reference, ShadowsAndMirrorReflectionsDepth5) {
 }
 
 TEST(Reference, ShadowsWithTheOpenGlModelAndDepth1) {
-  RefScene s{V(5, -4, 4), V(0, 0, 0.5), 45, 1, 100, {{V(2, -3, 7), V(1), V(1), V(1)}},
-             {}, V(0.05), true, true, 1};
+  RefScene s{V(5, -4, 4), V(0, 0, 0.5), 45,   1,    100, {{V(2, -3, 7), V(1), V(1), V(1)}},
+             {},          V(0.05),      true, true, 1};
   s.spheres.push_back({V(0, 0, -500), 500, V(0.7, 0.7, 0.6), 0.2, 0.7, 0.2, 0.3, 0.5});
   s.spheres.push_back({V(0, 0, 1), 1, V(0.9, 0.5, 0.2), 0.1, 0.6, 0.5, 0.6, 0.4});
   expectAgreement(s, 320, 240);

@@ -93,7 +93,8 @@ TEST(Render, OffCentrePixelMatchesTheFormulaEvaluatedByHand) {
   const double rv = std::max(0.0, glm::dot(v, wr));
   for (int k = 0; k < 3; ++k) {
     const double col = m.color[k];
-    const double expected = 0.1 * col + (nw > 0 ? 0.6 * nw * col + 0.5 * 0.5 * std::pow(rv, 2.0) : 0.0);
+    const double expected =
+        0.1 * col + (nw > 0 ? 0.6 * nw * col + 0.5 * 0.5 * std::pow(rv, 2.0) : 0.0);
     EXPECT_NEAR(img.at(i, j)[k], byteOf(expected), 1) << "channel " << k;
   }
 }

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "illum/error.h"
-#include "illum/primitives.h"
+#include "cpu/embree_scene.h"
 #include "illum/cpu/render.h"
-#include "illum/scene_file.h"
+#include "illum/error.h"
 #include "illum/io/image_file.h"
 #include "illum/io/scene_files.h"
-#include "cpu/embree_scene.h"
+#include "illum/primitives.h"
+#include "illum/scene_file.h"
 
 using namespace illum;
 
@@ -39,11 +39,11 @@ TEST(Texture, BilinearSamplingWithRepeatAndBottomLeftOrigin) {
   // 2x2: top row red, green; bottom row blue, white.
   const Texture t = imageOf(2, 2, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}});
   auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 1e-5f; };
-  EXPECT_TRUE(near(t.sample({0.25f, 0.25f}), {0, 0, 1}));   // bottom-left texel centre
-  EXPECT_TRUE(near(t.sample({0.75f, 0.75f}), {0, 1, 0}));   // top-right
-  EXPECT_TRUE(near(t.sample({0.25f, 0.75f}), {1, 0, 0}));   // top-left
+  EXPECT_TRUE(near(t.sample({0.25f, 0.25f}), {0, 0, 1}));          // bottom-left texel centre
+  EXPECT_TRUE(near(t.sample({0.75f, 0.75f}), {0, 1, 0}));          // top-right
+  EXPECT_TRUE(near(t.sample({0.25f, 0.75f}), {1, 0, 0}));          // top-left
   EXPECT_TRUE(near(t.sample({0.5f, 0.25f}), {0.5f, 0.5f, 1.0f}));  // halfway blue -> white
-  EXPECT_TRUE(near(t.sample({1.25f, -0.75f}), {0, 0, 1}));  // repeats
+  EXPECT_TRUE(near(t.sample({1.25f, -0.75f}), {0, 0, 1}));         // repeats
 }
 
 TEST(Texture, CheckerAndWaves) {
@@ -77,15 +77,18 @@ TEST(Texture, SphereUvAndTangentFollowMakeSphere) {
   EXPECT_NEAR(glm::length(h.tangent - glm::vec3(0, 1, 0)), 0.0f, 1e-5f);
   ASSERT_TRUE(e.intersect(Ray{{0, 10, 0}, {0, -1, 0}}, 0.0f, 100.0f, h));  // meets (0,2,0)
   EXPECT_NEAR(h.uv.x, 0.25f, 1e-6f);
-  ASSERT_TRUE(e.intersect(Ray{{0.01f, 0, 10}, {0, 0, -1}}, 0.0f, 100.0f, h));  // near the north pole
+  ASSERT_TRUE(
+      e.intersect(Ray{{0.01f, 0, 10}, {0, 0, -1}}, 0.0f, 100.0f, h));  // near the north pole
   EXPECT_NEAR(h.uv.y, 0.5f + std::asin(std::sqrt(4.0f - 1e-4f) / 2.0f) / 3.14159265f, 1e-4f);
   // A mesh sphere's uvs agree with the exact sphere's at the same point.
   Scene m;
   m.objects.push_back(Object::meshObject(makeSphere(2.0f, 64), Material()));
   const cpu::EmbreeScene em(m);
-  ASSERT_TRUE(em.intersect(Ray{{10, 3, 1}, glm::normalize(glm::vec3(-10, -3, -1))}, 0.0f, 100.0f, h));
+  ASSERT_TRUE(
+      em.intersect(Ray{{10, 3, 1}, glm::normalize(glm::vec3(-10, -3, -1))}, 0.0f, 100.0f, h));
   cpu::SurfaceHit he;
-  ASSERT_TRUE(e.intersect(Ray{{10, 3, 1}, glm::normalize(glm::vec3(-10, -3, -1))}, 0.0f, 100.0f, he));
+  ASSERT_TRUE(
+      e.intersect(Ray{{10, 3, 1}, glm::normalize(glm::vec3(-10, -3, -1))}, 0.0f, 100.0f, he));
   EXPECT_NEAR(h.uv.x, he.uv.x, 2e-3f);
   EXPECT_NEAR(h.uv.y, he.uv.y, 2e-3f);
   EXPECT_GT(glm::dot(h.tangent, he.tangent), std::cos(3.14159265f / 64))  // per-facet tangent
@@ -101,11 +104,13 @@ TEST(Texture, AFlatNormalMapReproducesTheGeometricNormal) {
   s.objects.push_back(Object::sphere(glm::vec3(0.0f, 0.0f, 1.0f), 1.0f, plain));
   const Image8 ref = to8bit(render(s, RenderOptions(120, 90)));
   Scene flat = s;
-  for (Object& o : flat.objects) o.material.normalMap = imageOf(1, 1, {{0.5f, 0.5f, 1.0f}});  // exactly (0,0,1)
+  for (Object& o : flat.objects)
+    o.material.normalMap = imageOf(1, 1, {{0.5f, 0.5f, 1.0f}});  // exactly (0,0,1)
   EXPECT_EQ(to8bit(render(flat, RenderOptions(120, 90))).rgb, ref.rgb);
   // The 8-bit flat map (128,128,255) is 0.2° off: within one level almost everywhere.
   Scene png = s;
-  const Texture file = loadImageTexture(std::string(ILLUM_SOURCE_DIR) + "/scenes/textures/flat-normal.png");
+  const Texture file =
+      loadImageTexture(std::string(ILLUM_SOURCE_DIR) + "/scenes/textures/flat-normal.png");
   for (Object& o : png.objects) o.material.normalMap = file;
   const Image8 p = to8bit(render(png, RenderOptions(120, 90)));
   int close = 0;
@@ -145,10 +150,15 @@ TEST(Texture, CheckerPixelsByHand) {
       if (std::abs(P.x) > 0.99f || std::abs(P.y) > 0.99f) continue;
       const glm::vec2 uv((P.x + 1.0f) / 2.0f, (P.y + 1.0f) / 2.0f);
       const float fu = uv.x * 4.0f, fv = uv.y * 4.0f;
-      if (std::abs(fu - std::round(fu)) < 0.05f || std::abs(fv - std::round(fv)) < 0.05f) continue;  // edges
-      const glm::vec3 col = ((static_cast<int>(std::floor(fu)) + static_cast<int>(std::floor(fv))) & 1) ? m.texture.colorB : m.texture.colorA;
+      if (std::abs(fu - std::round(fu)) < 0.05f || std::abs(fv - std::round(fv)) < 0.05f)
+        continue;  // edges
+      const glm::vec3 col =
+          ((static_cast<int>(std::floor(fu)) + static_cast<int>(std::floor(fv))) & 1)
+              ? m.texture.colorB
+              : m.texture.colorA;
       const double nw = glm::normalize(s.lights[0].position - P).z;
-      for (int k = 0; k < 3; ++k) EXPECT_NEAR(img.at(i, j)[k], byteOf((0.2 + 0.6 * nw) * col[k]), 1) << i << "," << j;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(img.at(i, j)[k], byteOf((0.2 + 0.6 * nw) * col[k]), 1) << i << "," << j;
       ++checked;
     }
   EXPECT_GT(checked, 60);
@@ -172,11 +182,15 @@ TEST(Texture, SceneKeysAndErrors) {
   EXPECT_FLOAT_EQ(s.objects[1].material.bumpScale, 0.1f);
   EXPECT_EQ(s.objects[2].material.bump.kind, Texture::Kind::Image);
   try {
-    parseScene(R"({"objects": [{"shape": "plane", "material": {"texture": "nope.png"}}]})", "t.json", dir, fileAssets());
+    parseScene(R"({"objects": [{"shape": "plane", "material": {"texture": "nope.png"}}]})",
+               "t.json", dir, fileAssets());
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("No such file"), std::string::npos) << e.what();
-    EXPECT_EQ(std::string(e.what()).rfind("t.json:1:57: cannot load texture \"nope.png\"", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("t.json:1:57: cannot load texture \"nope.png\"", 0), 0u)
+        << e.what();
   }
-  EXPECT_THROW(parseScene(R"({"objects": [{"shape": "plane", "material": {"bump": {"scale": 1}}}]})"), InputError);
+  EXPECT_THROW(
+      parseScene(R"({"objects": [{"shape": "plane", "material": {"bump": {"scale": 1}}}]})"),
+      InputError);
 }

@@ -51,7 +51,8 @@ inline const std::string& scratchDir() {
 }
 
 /// Writes the bytes to scratchDir()/name (replacing it) and returns its path.
-inline std::string writeScratch(const std::string& name, const std::uint8_t* data, std::size_t size) {
+inline std::string writeScratch(const std::string& name, const std::uint8_t* data,
+                                std::size_t size) {
   const std::string path = scratchDir() + "/" + name;
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) {

@@ -74,8 +74,19 @@ double number(illum_fuzz::Choices& c) {
 }
 
 int integer(illum_fuzz::Choices& c) {
-  static const int kValues[] = {0, 1, -1, 2, 3, 12, 13, 16, 720, -720, 100000,
-                                std::numeric_limits<int>::max(), std::numeric_limits<int>::min()};
+  static const int kValues[] = {0,
+                                1,
+                                -1,
+                                2,
+                                3,
+                                12,
+                                13,
+                                16,
+                                720,
+                                -720,
+                                100000,
+                                std::numeric_limits<int>::max(),
+                                std::numeric_limits<int>::min()};
   constexpr unsigned kCount = sizeof kValues / sizeof kValues[0];
   const unsigned k = c.pick(kCount + 4);
   if (k < kCount) return kValues[k];
@@ -119,15 +130,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool create = gControls < kMaxControls;
     switch (c.pick(40)) {
       // --- colours
-      case 0: (void)g3x_rgba_hsva_4fv(colour(c)); break;
-      case 1: (void)g3x_hsva_rgba_4fv(colour(c)); break;
+      case 0:
+        (void)g3x_rgba_hsva_4fv(colour(c));
+        break;
+      case 1:
+        (void)g3x_hsva_rgba_4fv(colour(c));
+        break;
       case 2: {
         const G3Xcolor k = colour(c);
         (void)g3x_hsva_rgba_4f(k.r, k.g, k.b, k.a);
         break;
       }
-      case 3: (void)g3x_h110_rgba_1f(static_cast<float>(number(c))); break;
-      case 4: g3x_ColorMapHSV360(map, static_cast<int>(c.range(-2, 64))); break;
+      case 3:
+        (void)g3x_h110_rgba_1f(static_cast<float>(number(c)));
+        break;
+      case 4:
+        g3x_ColorMapHSV360(map, static_cast<int>(c.range(-2, 64)));
+        break;
       case 5: {
         const int n = static_cast<int>(c.range(-2, 64));
         const float v = static_cast<float>(number(c)), a = static_cast<float>(number(c));
@@ -144,10 +163,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         g3x_ColorMapHSV360_modulate(map, static_cast<int>(c.range(-2, 64)),
                                     c.chance(1, 2) ? squareMod : wildMod);
         break;
-      case 8: (void)g3x_ColorDist(colour(c), colour(c)); break;
-      case 9: (void)g3x_mapscal4(colour(c), static_cast<float>(number(c))); break;
+      case 8:
+        (void)g3x_ColorDist(colour(c), colour(c));
+        break;
+      case 9:
+        (void)g3x_mapscal4(colour(c), static_cast<float>(number(c)));
+        break;
       // --- trigonometric tables
-      case 10: (void)g3x_Idxcos(integer(c)), (void)g3x_Idxsin(integer(c)); break;
+      case 10:
+        (void)g3x_Idxcos(integer(c)), (void)g3x_Idxsin(integer(c));
+        break;
       case 11: {
         const double a = number(c);
         (void)g3x_Radcos(a), (void)g3x_Radsin(a);
@@ -192,9 +217,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         break;
       }
-      case 17: (void)g3x_GetScrollCursor(integer(c)); break;
-      case 18: g3x_SetScrollColor(integer(c), colour(c)); break;
-      case 19: g3x_SetScrollWidth(integer(c)); break;
+      case 17:
+        (void)g3x_GetScrollCursor(integer(c));
+        break;
+      case 18:
+        g3x_SetScrollColor(integer(c), colour(c));
+        break;
+      case 19:
+        g3x_SetScrollWidth(integer(c));
+        break;
       case 20:
         if (create && g3x_CreateSwitch(name(c), c.chance(1, 8) ? nullptr : &gFlags[c.pick(4)], "s"))
           ++gControls;
@@ -205,36 +236,47 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       case 22: {
         const double step = number(c), lo = number(c), hi = number(c);
-        const char mode = c.chance(1, 8) ? static_cast<char>(c.byte()) : (c.chance(1, 2) ? '+' : '*');
+        const char mode =
+            c.chance(1, 8) ? static_cast<char>(c.byte()) : (c.chance(1, 2) ? '+' : '*');
         double* var = &gDoubles[c.pick(8)];
         *var = number(c);
-        if (create && g3x_SetControlParameter_d(c.chance(1, 16) ? nullptr : var, name(c), step, lo, hi, mode))
+        if (create &&
+            g3x_SetControlParameter_d(c.chance(1, 16) ? nullptr : var, name(c), step, lo, hi, mode))
           ++gControls;
         break;
       }
       case 23: {
         const int step = integer(c), lo = integer(c), hi = integer(c);
-        const char mode = c.chance(1, 8) ? static_cast<char>(c.byte()) : (c.chance(1, 2) ? '+' : '*');
+        const char mode =
+            c.chance(1, 8) ? static_cast<char>(c.byte()) : (c.chance(1, 2) ? '+' : '*');
         int* var = &gInts[c.pick(8)];
         *var = integer(c);
-        if (create && g3x_SetControlParameter_i(c.chance(1, 16) ? nullptr : var, name(c), step, lo, hi, mode))
+        if (create &&
+            g3x_SetControlParameter_i(c.chance(1, 16) ? nullptr : var, name(c), step, lo, hi, mode))
           ++gControls;
         break;
       }
       case 24:
       case 25: {
-        static const int kKeys[] = {GLUT_KEY_LEFT, GLUT_KEY_RIGHT, GLUT_KEY_UP, GLUT_KEY_DOWN,
-                                    GLUT_KEY_PAGE_UP, GLUT_KEY_PAGE_DOWN, GLUT_KEY_HOME};
+        static const int kKeys[] = {GLUT_KEY_LEFT, GLUT_KEY_RIGHT,   GLUT_KEY_UP,
+                                    GLUT_KEY_DOWN, GLUT_KEY_PAGE_UP, GLUT_KEY_PAGE_DOWN,
+                                    GLUT_KEY_HOME};
         for (int k = 1 + c.pick(8); k > 0; --k) g3x_ChangeControlParameter(kKeys[c.pick(7)]);
         break;
       }
-      case 26: gDoubles[c.pick(8)] = number(c), gInts[c.pick(8)] = integer(c); break;
+      case 26:
+        gDoubles[c.pick(8)] = number(c), gInts[c.pick(8)] = integer(c);
+        break;
       // --- camera, light, background
-      case 27: g3x_SetPerspective(number(c), number(c), number(c)); break;
+      case 27:
+        g3x_SetPerspective(number(c), number(c), number(c));
+        break;
       case 28: {
         const double t = number(c), p = number(c), d = number(c);
-        if (c.chance(1, 2)) g3x_SetCameraSpheric4(t, p, d, point(c));
-        else g3x_SetCameraSpheric3(t, p, d);
+        if (c.chance(1, 2))
+          g3x_SetCameraSpheric4(t, p, d, point(c));
+        else
+          g3x_SetCameraSpheric3(t, p, d);
         break;
       }
       case 29: {
@@ -262,7 +304,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         g3x_SetSpotSteps(number(c), number(c), number(c));
         break;
       }
-      case 34: g3x_SetBkgCol(number(c)), (void)g3x_GetBkgCol(); break;
+      case 34:
+        g3x_SetBkgCol(number(c)), (void)g3x_GetBkgCol();
+        break;
       // --- vectors, matrices, quaternions
       case 35: {
         G3Xvector v = point(c);
@@ -290,7 +334,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       default:
-        (void)g3x_RotationX(number(c)), (void)g3x_RotationY(number(c)), (void)g3x_RotationZ(number(c));
+        (void)g3x_RotationX(number(c)), (void)g3x_RotationY(number(c)),
+            (void)g3x_RotationZ(number(c));
         (void)g3x_Homothetie3d(number(c), number(c), number(c));
     }
   }

@@ -14,8 +14,8 @@
 #include "fuzz_common.h"
 #include "g3x/g3x_pnm.h"
 #include "illum/image.h"
-#include "illum/texture.h"
 #include "illum/io/image_file.h"
+#include "illum/texture.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > (1u << 20)) return 0;
@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   });
   illum_fuzz::expectingInputErrors([&] {
     const illum::Texture t = illum::loadImageTexture(path);
-    const glm::vec2 uvs[] = {{0.0f, 0.0f}, {1.0f, 1.0f},       {0.5f, 0.25f},
+    const glm::vec2 uvs[] = {{0.0f, 0.0f},    {1.0f, 1.0f},    {0.5f, 0.25f},
                              {-0.0f, 1e-45f}, {-1e30f, 3e38f}, {0.999999f, -1e-7f}};
     for (const glm::vec2& uv : uvs) {
       (void)t.sample(uv);

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "fuzz_common.h"
-#include "illum/mesh.h"
-#include "illum/io/mesh_file.h"
 #include "illum/cpu/render.h"
+#include "illum/io/mesh_file.h"
+#include "illum/mesh.h"
 #include "illum/scene.h"
 
 namespace {

@@ -22,9 +22,9 @@
 #include "fuzz_common.h"
 #include "illum/cpu/figures.h"
 #include "illum/cpu/render.h"
+#include "illum/io/scene_files.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
-#include "illum/io/scene_files.h"
 
 #ifndef ILLUM_FUZZ_SCENE_DIR
 #define ILLUM_FUZZ_SCENE_DIR "."
@@ -32,13 +32,13 @@
 
 namespace illum_fuzz {
 
-constexpr int kMaxSamples = 16;                  // per pixel and per area light
-constexpr std::size_t kMaxTriangles = 2000000;   // in all meshes
+constexpr int kMaxSamples = 16;                 // per pixel and per area light
+constexpr std::size_t kMaxTriangles = 2000000;  // in all meshes
 
 /// The folder scene paths (textures, meshes) are relative to: the project's scenes/.
 inline const char* sceneDir() { return ILLUM_FUZZ_SCENE_DIR; }
 
-constexpr double kMaxResolution = 1024;          // in the text, see above
+constexpr double kMaxResolution = 1024;  // in the text, see above
 
 /// True when the text has a "resolution" key whose number is above kMaxResolution.
 inline bool asksForHugeTessellation(const std::string& text) {
@@ -83,7 +83,8 @@ inline std::uint32_t inputHash(const std::uint8_t* data, std::size_t size) {
 inline illum::RenderOptions optionsFor(std::uint32_t hash) {
   illum::RenderOptions o(8, 8);
   if ((hash >> 4) % 4 == 0) o.model = static_cast<illum::Model>((hash >> 6) % 4);
-  if ((hash >> 8) % 4 == 0) o.components = 1 + static_cast<int>((hash >> 10) % 7);  // a non-empty mask
+  if ((hash >> 8) % 4 == 0)
+    o.components = 1 + static_cast<int>((hash >> 10) % 7);  // a non-empty mask
   return o;
 }
 

@@ -1,8 +1,8 @@
 // Fuzz harness: the OpenGL renderer, headless through EGL (one illum::gl::HeadlessRenderer,
-// its context and shaders, for the whole run). An input that starts with '{' (after blanks) is JSON text;
-// any other input is read as choices of the scene generator (scene_generator.h). The scene
-// is parsed, its work bounded (fuzz_scene_common.h) and drawn at 8x8, per pixel or per
-// vertex (from the input's hash), as `illum render --renderer gl` does.
+// its context and shaders, for the whole run). An input that starts with '{' (after blanks) is JSON
+// text; any other input is read as choices of the scene generator (scene_generator.h). The scene is
+// parsed, its work bounded (fuzz_scene_common.h) and drawn at 8x8, per pixel or per vertex (from
+// the input's hash), as `illum render --renderer gl` does.
 //
 // When no OpenGL context can be made at all (no EGL), the harness says so once and accepts
 // every input: that is the machine, not a finding. A GlError after a first successful frame

@@ -38,7 +38,8 @@ namespace {
 
 bool skipped(const fs::path& p) {
   const std::string name = p.filename().string();
-  return name.empty() || name[0] == '.' || (name.size() > 3 && name.substr(name.size() - 3) == ".md");
+  return name.empty() || name[0] == '.' ||
+         (name.size() > 3 && name.substr(name.size() - 3) == ".md");
 }
 
 // Runs the harness on one file in this process; the exit status of a child.
@@ -48,7 +49,8 @@ int runOne(const std::string& path) {
     std::fprintf(stderr, "%s: cannot read: %s\n", path.c_str(), std::strerror(errno));
     return 2;
   }
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
   try {
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
   } catch (const std::exception& e) {
@@ -74,7 +76,8 @@ int main(int argc, char** argv) {
     } else if (a == "--no-fork") {
       fork = false;
     } else if (a.rfind("--", 0) == 0) {
-      std::fprintf(stderr, "usage: %s [--timeout=SECONDS] [--no-fork] FILE-OR-FOLDER...\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--timeout=SECONDS] [--no-fork] FILE-OR-FOLDER...\n",
+                   argv[0]);
       return 2;
     } else {
       std::error_code ec;
@@ -120,7 +123,8 @@ int main(int argc, char** argv) {
       if (WIFSIGNALED(ws)) {
         const int sig = WTERMSIG(ws);
         why = sig == SIGALRM ? "timed out after " + std::to_string(timeout) + " s (hang)"
-                             : std::string("killed by signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")";
+                             : std::string("killed by signal ") + std::to_string(sig) + " (" +
+                                   strsignal(sig) + ")";
         status = 1;
       } else if (WIFEXITED(ws) && WEXITSTATUS(ws) != 0) {
         why = "exit status " + std::to_string(WEXITSTATUS(ws));

@@ -157,14 +157,14 @@ class SceneGenerator {
   // Any float: the table, or an ordinary value.
   double anyValue() {
     static const Entry kAny[] = {
-        {0, 0},        {1, 0},       {-1, 0},       {0.5, 0},       {2, 0},        {-2, 0},
-        {0.25, 0},     {3.14159265, 0}, {90, 0},    {180, 0},       {360, 0},      {-90, 0},
-        {10, 0},       {-10, 0},     {-0.0, 1},     {1e-45, 1},     {-1e-45, 1},   {1.4e-45, 1},
-        {1e-38, 1},    {1.2e-38, 1}, {-1e-38, 1},   {1e-30, 1},     {1e-20, 1},    {1e-7, 1},
-        {1e-6, 1},     {-1e-6, 1},   {1e3, 1},      {1e6, 1},       {-1e6, 1},     {999999, 1},
-        {1000001, 1},  {-1000001, 1}, {6.28318531, 1}, {16777217, 1}, {0.999999, 1}, {1.000001, 1},
-        {1e10, 2},     {1e18, 2},    {1.9e18, 2},   {1e19, 2},      {1e20, 2},     {-1e20, 2},
-        {1e30, 2},     {3e38, 2},    {-3e38, 2},    {3.4e38, 2},    {-3.4e38, 2}};
+        {0, 0},       {1, 0},          {-1, 0},         {0.5, 0},      {2, 0},        {-2, 0},
+        {0.25, 0},    {3.14159265, 0}, {90, 0},         {180, 0},      {360, 0},      {-90, 0},
+        {10, 0},      {-10, 0},        {-0.0, 1},       {1e-45, 1},    {-1e-45, 1},   {1.4e-45, 1},
+        {1e-38, 1},   {1.2e-38, 1},    {-1e-38, 1},     {1e-30, 1},    {1e-20, 1},    {1e-7, 1},
+        {1e-6, 1},    {-1e-6, 1},      {1e3, 1},        {1e6, 1},      {-1e6, 1},     {999999, 1},
+        {1000001, 1}, {-1000001, 1},   {6.28318531, 1}, {16777217, 1}, {0.999999, 1}, {1.000001, 1},
+        {1e10, 2},    {1e18, 2},       {1.9e18, 2},     {1e19, 2},     {1e20, 2},     {-1e20, 2},
+        {1e30, 2},    {3e38, 2},       {-3e38, 2},      {3.4e38, 2},   {-3.4e38, 2}};
     if (c_.chance(1, 3)) return static_cast<int>(c_.range(-1000, 1000)) / 100.0;
     return fromTable(kAny, sizeof kAny / sizeof kAny[0]);
   }
@@ -176,11 +176,11 @@ class SceneGenerator {
   }
   // A value meant to be > 0: lengths, distances, radii.
   double positiveValue() {
-    static const Entry kPositive[] = {
-        {1, 0},     {0.5, 0},   {2, 0},     {0.25, 0},  {10, 0},     {0.1, 0},   {3, 0},
-        {1e-45, 1}, {1e-38, 1}, {1e-30, 1}, {1e-20, 1}, {1e-7, 1},   {1e-6, 1},  {1e-3, 1},
-        {1e3, 1},   {1e6, 1},   {999999, 1}, {1000001, 1}, {1e10, 2}, {1e18, 2}, {1e20, 2},
-        {1e30, 2},  {3e38, 2}};
+    static const Entry kPositive[] = {{1, 0},     {0.5, 0},    {2, 0},       {0.25, 0},  {10, 0},
+                                      {0.1, 0},   {3, 0},      {1e-45, 1},   {1e-38, 1}, {1e-30, 1},
+                                      {1e-20, 1}, {1e-7, 1},   {1e-6, 1},    {1e-3, 1},  {1e3, 1},
+                                      {1e6, 1},   {999999, 1}, {1000001, 1}, {1e10, 2},  {1e18, 2},
+                                      {1e20, 2},  {1e30, 2},   {3e38, 2}};
     if (c_.chance(1, 4)) return 1 + c_.byte() / 32.0;
     return fromTable(kPositive, sizeof kPositive / sizeof kPositive[0]);
   }
@@ -190,9 +190,9 @@ class SceneGenerator {
   }
   // A value meant to be in [0, 1] (out of range now and then).
   std::string unit() {
-    static const Entry kUnit[] = {{0, 0},        {1, 0},     {0.5, 0},  {0.1, 0},  {0.8, 0},
-                                  {0.99, 0},     {-0.0, 1},  {1e-45, 1}, {1e-38, 1}, {1e-6, 1},
-                                  {0.999999, 1}, {0.9999999, 1}};
+    static const Entry kUnit[] = {{0, 0},     {1, 0},    {0.5, 0},      {0.1, 0},
+                                  {0.8, 0},   {0.99, 0}, {-0.0, 1},     {1e-45, 1},
+                                  {1e-38, 1}, {1e-6, 1}, {0.999999, 1}, {0.9999999, 1}};
     if (wild_ && c_.chance(1, 16)) return anyNumber();  // maybe out of range
     if (c_.chance(1, 3)) return fmt(c_.byte() / 255.0);
     return fmt(fromTable(kUnit, sizeof kUnit / sizeof kUnit[0]));
@@ -202,11 +202,16 @@ class SceneGenerator {
   // An integer field: small mostly, the range's ends or beyond now and then.
   std::string integer(long long lo, long long smallHi, long long hi) {
     switch (c_.pick(16)) {
-      case 0: return std::to_string(lo);
-      case 1: return std::to_string(c_.chance(1, 2) ? hi : c_.range(lo, hi));
-      case 2: return wild_ ? std::to_string(lo - 1) : std::to_string(lo);
-      case 3: return wild_ ? (c_.chance(1, 4) ? std::to_string(hi + 1) : "1.5") : std::to_string(smallHi);
-      default: return std::to_string(c_.range(lo, smallHi));
+      case 0:
+        return std::to_string(lo);
+      case 1:
+        return std::to_string(c_.chance(1, 2) ? hi : c_.range(lo, hi));
+      case 2:
+        return wild_ ? std::to_string(lo - 1) : std::to_string(lo);
+      case 3:
+        return wild_ ? (c_.chance(1, 4) ? std::to_string(hi + 1) : "1.5") : std::to_string(smallHi);
+      default:
+        return std::to_string(c_.range(lo, smallHi));
     }
   }
 
@@ -234,9 +239,9 @@ class SceneGenerator {
     if (c_.chance(1, 2)) key("target"), point();
     if (c_.chance(1, 4)) key("up"), point();
     if (c_.chance(1, 3)) {
-      static const Entry kFovy[] = {{40, 0},      {90, 0},    {1, 0},      {20, 0},
-                                    {120, 0},     {170, 0},   {1e-45, 1},  {1e-6, 1},
-                                    {1e-3, 1},    {179, 1},   {179.99, 1}, {179.9999, 2}};
+      static const Entry kFovy[] = {{40, 0},   {90, 0},  {1, 0},      {20, 0},
+                                    {120, 0},  {170, 0}, {1e-45, 1},  {1e-6, 1},
+                                    {1e-3, 1}, {179, 1}, {179.99, 1}, {179.9999, 2}};
       key("fovy"), value(wild_ && c_.chance(1, 4) ? anyNumber() : fmt(fromTable(kFovy, 12)));
     }
     // near < far: a pair of the positive values, in order unless wild.
@@ -247,8 +252,10 @@ class SceneGenerator {
       if (!near) n = 1;
       if (!(f > n)) {
         if (near && far) {
-          if (f != n) std::swap(n, f);
-          else n = f / 2;
+          if (f != n)
+            std::swap(n, f);
+          else
+            n = f / 2;
         } else if (far) {
           f = 2;  // given alone, with the default near of 1
         } else {
@@ -286,8 +293,8 @@ class SceneGenerator {
   void material() {
     openObject();
     if (c_.chance(1, 2)) key("color"), colour();
-    static const char* const kCoefficients[] = {"ambi", "diff", "spec", "shine", "alpha",
-                                                "reflection", "transparency"};
+    static const char* const kCoefficients[] = {"ambi",  "diff",       "spec",        "shine",
+                                                "alpha", "reflection", "transparency"};
     for (const char* k : kCoefficients)
       if (c_.chance(1, 3)) key(k), value(unit());
     if (c_.chance(1, 4)) key("ior"), value(positive());
@@ -296,8 +303,10 @@ class SceneGenerator {
     if (c_.chance(1, 8)) {
       key("bump");
       openObject();
-      if (c_.chance(1, 2)) key("image"), str(imageFile());
-      else key("waves"), value(positive());
+      if (c_.chance(1, 2))
+        key("image"), str(imageFile());
+      else
+        key("waves"), value(positive());
       if (c_.chance(1, 2)) key("scale"), value(anyNumber());
       endObject();
     }
@@ -306,15 +315,17 @@ class SceneGenerator {
   }
 
   std::string imageFile() {
-    static const char* const kImages[] = {"textures/bricks.png", "textures/bricks-height.png",
-                                          "textures/bricks-normal.png", "textures/flat-normal.png",
-                                          "textures/missing.png", "sphere.json"};
+    static const char* const kImages[] = {
+        "textures/bricks.png",      "textures/bricks-height.png", "textures/bricks-normal.png",
+        "textures/flat-normal.png", "textures/missing.png",       "sphere.json"};
     return kImages[c_.pick(wild_ ? 6 : 4)];
   }
 
   void texture() {
     switch (c_.pick(3)) {
-      case 0: str(imageFile()); break;
+      case 0:
+        str(imageFile());
+        break;
       case 1:
         openObject();
         key("image"), str(imageFile());
@@ -358,8 +369,10 @@ class SceneGenerator {
     return v;
   }
   void scale() {
-    if (c_.chance(1, 2)) value(scaleFactor());
-    else vec3(&SceneGenerator::scaleFactor);
+    if (c_.chance(1, 2))
+      value(scaleFactor());
+    else
+      vec3(&SceneGenerator::scaleFactor);
   }
 
   void matrix() {
@@ -367,11 +380,15 @@ class SceneGenerator {
     for (int row = 0; row < 3; ++row)
       for (int col = 0; col < 4; ++col) {
         const bool diagonal = row == col;
-        if (c_.chance(1, 2)) value(diagonal ? "1" : "0");
-        else value(anyNumber());
+        if (c_.chance(1, 2))
+          value(diagonal ? "1" : "0");
+        else
+          value(anyNumber());
       }
-    if (wild_ && c_.chance(1, 4)) value(anyNumber());  // not affine
-    else value("0");
+    if (wild_ && c_.chance(1, 4))
+      value(anyNumber());  // not affine
+    else
+      value("0");
     value("0"), value("0"), value("1");
     endArray();
   }
@@ -380,10 +397,17 @@ class SceneGenerator {
     openObject();
     if (single) {
       switch (c_.pick(4)) {
-        case 0: key("translate"), point(); break;
-        case 1: key("rotate"), rotate(); break;
-        case 2: key("scale"), scale(); break;
-        default: key("matrix"), matrix();
+        case 0:
+          key("translate"), point();
+          break;
+        case 1:
+          key("rotate"), rotate();
+          break;
+        case 2:
+          key("scale"), scale();
+          break;
+        default:
+          key("matrix"), matrix();
       }
     } else if (c_.chance(1, 5)) {
       key("matrix"), matrix();
@@ -418,12 +442,10 @@ class SceneGenerator {
     if (c_.chance(1, 3)) key("transform"), transform();
     const bool round = shape != "cube" && shape != "plane";
     if (shape == "mesh") {
-      static const char* const kMeshes[] = {"../tests/fuzz/data/cube.obj",
-                                            "../tests/fuzz/data/tetra.off",
-                                            "../tests/fuzz/data/quad.ply",
-                                            "../tests/fuzz/data/triangle.stl",
-                                            "../tests/fuzz/data/triangle.gltf",
-                                            "../tests/fuzz/data/missing.obj"};
+      static const char* const kMeshes[] = {
+          "../tests/fuzz/data/cube.obj",      "../tests/fuzz/data/tetra.off",
+          "../tests/fuzz/data/quad.ply",      "../tests/fuzz/data/triangle.stl",
+          "../tests/fuzz/data/triangle.gltf", "../tests/fuzz/data/missing.obj"};
       key("file"), str(kMeshes[c_.pick(wild_ ? 6 : 5)]);
     } else {
       if (c_.chance(1, 2)) key("center"), point();

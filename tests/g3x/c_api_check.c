@@ -5,8 +5,8 @@
  *   gcc -std=c11 -Wall -Wextra -pedantic -fsyntax-only -Iinclude tests/g3x/c_api_check.c */
 #include <g3x/g3x_colors.h>
 #include <g3x/g3x_geom.h>
-#include <g3x/g3x_quaternions.h>
 #include <g3x/g3x_pnm.h>
+#include <g3x/g3x_quaternions.h>
 #include <g3x/g3x_tools.h>
 #include <g3x/g3x_transfo.h>
 #include <g3x/g3x_types.h> /* twice: the include guards hold */
@@ -47,7 +47,8 @@ static double geom_check(void) {
   W = g3x_ProdVect2P1V(A, B, U);
   W = g3x_ProdVect1V2P(U, A, B);
   s += g3x_ProdScal2P1V(A, B, U);
-  s += g3x_Idxcos(3) + g3x_Idxsin(3) + g3x_Radcos(s) + g3x_Radsin(s) + g3x_Degcos(s) + g3x_Degsin(s);
+  s +=
+      g3x_Idxcos(3) + g3x_Idxsin(3) + g3x_Radcos(s) + g3x_Radsin(s) + g3x_Degcos(s) + g3x_Degsin(s);
   s += G3Xsqrdist(A, B) + G3Xdist(A, B) + G3Xsqrnorm(U) + G3Xnorm(U) + G3Xprodscal(U, V);
   U = G3Xmilieu(A, B);
   U = G3Xdefvector(A, B);
@@ -130,31 +131,28 @@ static double tools_check(void) {
   G3Xclock c;
   g3x_GetTime(&c);
   printf("%s %s\n", g3x_ProcTimer(false), g3x_Chrono(true));
-  return g3x_Rand_Percent(1., .1) + g3x_Rand_Delta(0., 1.) + g3x_Rand_MinMax(0., 1.) + c.hh + g3x_tempo(0.);
+  return g3x_Rand_Percent(1., .1) + g3x_Rand_Delta(0., 1.) + g3x_Rand_MinMax(0., 1.) + c.hh +
+         g3x_tempo(0.);
 }
 
 /* --- g3x_colors.h -------------------------------------------------------------------------- */
 static double colors_check(void) {
   G3Xcolor all[] = {
-      G3Xw, G3Xr, G3Xo, G3Xy, G3Xg, G3Xc, G3Xb, G3Xm,
-      G3Xk, G3Xwa, G3Xra, G3Xya, G3Xga, G3Xca, G3Xba, G3Xma,
-      G3Xwb, G3Xrb, G3Xyb, G3Xgb, G3Xcb, G3Xbb, G3Xmb, G3Xwc,
-      G3Xrc, G3Xyc, G3Xgc, G3Xcc, G3Xbc, G3Xmc, G3Xwd, G3Xrd,
-      G3Xyd, G3Xgd, G3Xcd, G3Xbd, G3Xmd, G3Xw_a, G3Xr_a, G3Xo_a,
-      G3Xy_a, G3Xg_a, G3Xc_a, G3Xb_a, G3Xm_a, G3Xk_a, G3Xwa_a, G3Xra_a,
-      G3Xya_a, G3Xga_a, G3Xca_a, G3Xba_a, G3Xma_a, G3Xwb_a, G3Xrb_a, G3Xyb_a,
-      G3Xgb_a, G3Xcb_a, G3Xbb_a, G3Xmb_a, G3Xwc_a, G3Xrc_a, G3Xyc_a, G3Xgc_a,
-      G3Xcc_a, G3Xbc_a, G3Xmc_a, G3Xwd_a, G3Xrd_a, G3Xyd_a, G3Xgd_a, G3Xcd_a,
-      G3Xbd_a, G3Xmd_a, G3Xw_b, G3Xr_b, G3Xo_b, G3Xy_b, G3Xg_b, G3Xc_b,
-      G3Xb_b, G3Xm_b, G3Xk_b, G3Xwa_b, G3Xra_b, G3Xya_b, G3Xga_b, G3Xca_b,
-      G3Xba_b, G3Xma_b, G3Xwb_b, G3Xrb_b, G3Xyb_b, G3Xgb_b, G3Xcb_b, G3Xbb_b,
-      G3Xmb_b, G3Xwc_b, G3Xrc_b, G3Xyc_b, G3Xgc_b, G3Xcc_b, G3Xbc_b, G3Xmc_b,
-      G3Xwd_b, G3Xrd_b, G3Xyd_b, G3Xgd_b, G3Xcd_b, G3Xbd_b, G3Xmd_b, G3Xw_c,
-      G3Xr_c, G3Xo_c, G3Xy_c, G3Xg_c, G3Xc_c, G3Xb_c, G3Xm_c, G3Xk_c,
-      G3Xwa_c, G3Xra_c, G3Xya_c, G3Xga_c, G3Xca_c, G3Xba_c, G3Xma_c, G3Xwb_c,
-      G3Xrb_c, G3Xyb_c, G3Xgb_c, G3Xcb_c, G3Xbb_c, G3Xmb_c, G3Xwc_c, G3Xrc_c,
-      G3Xyc_c, G3Xgc_c, G3Xcc_c, G3Xbc_c, G3Xmc_c, G3Xwd_c, G3Xrd_c, G3Xyd_c,
-      G3Xgd_c, G3Xcd_c, G3Xbd_c, G3Xmd_c,
+      G3Xw,    G3Xr,    G3Xo,    G3Xy,    G3Xg,    G3Xc,    G3Xb,    G3Xm,    G3Xk,    G3Xwa,
+      G3Xra,   G3Xya,   G3Xga,   G3Xca,   G3Xba,   G3Xma,   G3Xwb,   G3Xrb,   G3Xyb,   G3Xgb,
+      G3Xcb,   G3Xbb,   G3Xmb,   G3Xwc,   G3Xrc,   G3Xyc,   G3Xgc,   G3Xcc,   G3Xbc,   G3Xmc,
+      G3Xwd,   G3Xrd,   G3Xyd,   G3Xgd,   G3Xcd,   G3Xbd,   G3Xmd,   G3Xw_a,  G3Xr_a,  G3Xo_a,
+      G3Xy_a,  G3Xg_a,  G3Xc_a,  G3Xb_a,  G3Xm_a,  G3Xk_a,  G3Xwa_a, G3Xra_a, G3Xya_a, G3Xga_a,
+      G3Xca_a, G3Xba_a, G3Xma_a, G3Xwb_a, G3Xrb_a, G3Xyb_a, G3Xgb_a, G3Xcb_a, G3Xbb_a, G3Xmb_a,
+      G3Xwc_a, G3Xrc_a, G3Xyc_a, G3Xgc_a, G3Xcc_a, G3Xbc_a, G3Xmc_a, G3Xwd_a, G3Xrd_a, G3Xyd_a,
+      G3Xgd_a, G3Xcd_a, G3Xbd_a, G3Xmd_a, G3Xw_b,  G3Xr_b,  G3Xo_b,  G3Xy_b,  G3Xg_b,  G3Xc_b,
+      G3Xb_b,  G3Xm_b,  G3Xk_b,  G3Xwa_b, G3Xra_b, G3Xya_b, G3Xga_b, G3Xca_b, G3Xba_b, G3Xma_b,
+      G3Xwb_b, G3Xrb_b, G3Xyb_b, G3Xgb_b, G3Xcb_b, G3Xbb_b, G3Xmb_b, G3Xwc_b, G3Xrc_b, G3Xyc_b,
+      G3Xgc_b, G3Xcc_b, G3Xbc_b, G3Xmc_b, G3Xwd_b, G3Xrd_b, G3Xyd_b, G3Xgd_b, G3Xcd_b, G3Xbd_b,
+      G3Xmd_b, G3Xw_c,  G3Xr_c,  G3Xo_c,  G3Xy_c,  G3Xg_c,  G3Xc_c,  G3Xb_c,  G3Xm_c,  G3Xk_c,
+      G3Xwa_c, G3Xra_c, G3Xya_c, G3Xga_c, G3Xca_c, G3Xba_c, G3Xma_c, G3Xwb_c, G3Xrb_c, G3Xyb_c,
+      G3Xgb_c, G3Xcb_c, G3Xbb_c, G3Xmb_c, G3Xwc_c, G3Xrc_c, G3Xyc_c, G3Xgc_c, G3Xcc_c, G3Xbc_c,
+      G3Xmc_c, G3Xwd_c, G3Xrd_c, G3Xyd_c, G3Xgd_c, G3Xcd_c, G3Xbd_c, G3Xmd_c,
   };
 
   G3Xcolor map[16];
@@ -181,6 +179,7 @@ static double colors_check(void) {
 }
 
 int main(void) {
-  printf("%f %f %d %f %f\n", types_check(0.5), geom_check(), (int)transfo_check(), colors_check(), tools_check() + quaternions_check() + pnm_check());
+  printf("%f %f %d %f %f\n", types_check(0.5), geom_check(), (int)transfo_check(), colors_check(),
+         tools_check() + quaternions_check() + pnm_check());
   return EXIT_SUCCESS;
 }

@@ -509,7 +509,8 @@ TEST(G3xColors, NamedColours) {
     } levels[] = {{a[i], .75f, 0.f}, {b[i], .50f, .12f}, {c[i], .25f, .12f}, {d[i], .12f, .06f}};
     auto level = [](float channel, float hi, float lo) { return channel == 1.f ? hi : lo; };
     for (const auto& l : levels)
-      expectColor(l.got, level(B.r, l.hi, l.lo), level(B.g, l.hi, l.lo), level(B.b, l.hi, l.lo), 0, 0);
+      expectColor(l.got, level(B.r, l.hi, l.lo), level(B.g, l.hi, l.lo), level(B.b, l.hi, l.lo), 0,
+                  0);
     expectColor(ta[i], B.r, B.g, B.b, .75f, 0);
     expectColor(tb[i], B.r, B.g, B.b, .5f, 0);
     expectColor(tc[i], B.r, B.g, B.b, .25f, 0);
@@ -520,12 +521,12 @@ TEST(G3xColors, NamedColours) {
 TEST(G3xColors, Arithmetic) {
   const G3Xcolor c = {0.2f, 0.4f, 0.8f, 0.5f}, m = {0.5f, 0.25f, 1.0f, 0.5f};
   expectColor(g3x_mapscal4(c, 0.5f), 0.1f, 0.2f, 0.4f, 0.25f);  // alpha scaled too (libg3x)
-  expectColor(g3x_mapscal4(G3Xo, 2.0f), 2, 1, 0, 0);           // no clamping
+  expectColor(g3x_mapscal4(G3Xo, 2.0f), 2, 1, 0, 0);            // no clamping
   expectColor(g3x_mapvect4(c, m), 0.1f, 0.1f, 0.8f, 0.25f);
   expectColor(g3x_Color_NegRGB(c), 0.8f, 0.6f, 0.2f, 0.5f);
   expectColor(g3x_Color_NegRGB(G3Xr_a), 0, 1, 1, 0.75f);
   expectColor(g3x_Color_NegRGBA(G3Xr_a), 0, 1, 1, 0.25f);
-  EXPECT_NEAR(g3x_ColorDist(c, m), 0.3, 1e-6);           // |0.2-0.5| is the largest
+  EXPECT_NEAR(g3x_ColorDist(c, m), 0.3, 1e-6);  // |0.2-0.5| is the largest
   EXPECT_EQ(g3x_ColorDist(G3Xr, G3Xr_a), 0.0);  // RGB only: alpha does not count
   EXPECT_NEAR(g3x_ColorDist(G3Xw, G3Xk), 1.0, 1e-6);
   EXPECT_EQ(g3x_ColorDist(G3Xo, G3Xo), 0.0);
@@ -558,7 +559,7 @@ TEST(G3xColors, KnownHues) {
   expectColor(g3x_rgba_hsva_4fv(G3Xo), 1.f / 12, 1, 1, 0);
   expectColor(g3x_rgba_hsva_4fv(G3Xm), 5.f / 6, 1, 1, 0);
   expectColor(g3x_rgba_hsva_4fv(G3Xrb), 0, 0.76f, 0.5f, 0);  // (.5, .12, .12): s = .38 / .5
-  expectColor(g3x_rgba_hsva_4fv(G3Xwb), 0, 0, 0.5f, 0);  // grey: h = s = 0
+  expectColor(g3x_rgba_hsva_4fv(G3Xwb), 0, 0, 0.5f, 0);      // grey: h = s = 0
   expectColor(g3x_rgba_hsva_4fv(G3Xk), 0, 0, 0, 0);
   expectColor(g3x_rgba_hsva_4fv({0.6f, 0.8f, 0.4f, 1}), 0.25f, 0.5f, 0.8f, 1);
 }
@@ -607,9 +608,9 @@ TEST(G3xColors, ColourMaps) {
   expectColor(map[1], 0, 0.5f, 0, 0.25f);
   expectColor(map[2], 0, 0, 0.5f, 0.25f);
   g3x_ColorMapHSV360_va(map, 4, 1.f, 0.f);  // h = 0, 1.5, 3, 4.5: x = 0, .25, 0, .25
-  expectColor(map[1], 0.75f, 1, 0, 0);    // (1 - x, 1, 0)
-  expectColor(map[2], 0, 1, 1, 0);        // (0, 1 - x, 1)
-  expectColor(map[3], 0.25f, 0, 1, 0);    // (x, 0, 1)
+  expectColor(map[1], 0.75f, 1, 0, 0);      // (1 - x, 1, 0)
+  expectColor(map[2], 0, 1, 1, 0);          // (0, 1 - x, 1)
+  expectColor(map[3], 0.25f, 0, 1, 0);      // (x, 0, 1)
 
   // _interv: h = 6 (min + (i / (n max) - min)), min cancels (libg3x's formula).
   g3x_ColorMapHSV360_interv(map, 2, 1.f / 3, 2.f / 3);  // h = 0, 4.5
@@ -653,7 +654,9 @@ TEST(G3xQuaternions, AlgebraAndRotations) {
   const G3Xquat r = g3x_QuatAlign(g3x_Vector3d(2, 0, 0), g3x_Vector3d(0, 0, 5));  // x onto z
   expectCoord(g3x_QuatRot2(r, g3x_Point(1, 0, 0)), 0, 0, 1);
   expectCoord(g3x_Mat_x_Point(g3x_QuatToHmat2(r), g3x_Point(1, 0, 0)), 0, 0, 1);
-  expectCoord(g3x_QuatRot2(g3x_QuatAlign(g3x_Vector3d(1, 0, 0), g3x_Vector3d(-1, 0, 0)), g3x_Point(1, 0, 0)), -1, 0, 0);
+  expectCoord(g3x_QuatRot2(g3x_QuatAlign(g3x_Vector3d(1, 0, 0), g3x_Vector3d(-1, 0, 0)),
+                           g3x_Point(1, 0, 0)),
+              -1, 0, 0);
   // 6d's by-value forms: callable, nothing comes back.
   G3Xcoord dest = g3x_Point(7, 7, 7);
   g3x_QuatRot(r, g3x_Point(1, 0, 0), dest);

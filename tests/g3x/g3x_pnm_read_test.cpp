@@ -93,8 +93,9 @@ TEST(G3xPnmRead, HugeSizesAllocateNothing) {
             place("big.ppm") +
                 ": truncated: its 16384 x 16384 pixels take at least 805306368 "
                 "bytes, the file has 5 after the header\n");
-  EXPECT_EQ(refusal("overflow.pgm", "P5\n99999999999999999999 2\n255\n"),
-            place("overflow.pgm") + ":2: the width must be 1 to 1000000000, got 99999999999999999999\n");
+  EXPECT_EQ(
+      refusal("overflow.pgm", "P5\n99999999999999999999 2\n255\n"),
+      place("overflow.pgm") + ":2: the width must be 1 to 1000000000, got 99999999999999999999\n");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 

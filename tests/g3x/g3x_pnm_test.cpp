@@ -21,7 +21,9 @@ std::string scratch() {
   return dir;
 }
 
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
 
 std::vector<uchar> bytes(const G3Xpnm* img) { return std::vector<uchar>(img->map, img->end); }
 
@@ -106,7 +108,8 @@ TEST(G3xPnm, HandWrittenFilesAndTheCrop) {
 TEST(G3xPnm, ImageReadFlipsAndKeeps) {
   // A 2 x 2 PPM: rows (red, green) then (blue, white); g3x_ImageRead puts the bottom row first.
   const std::string f = scratch() + "/four.ppm";
-  writeText(f, std::string("P6\n2 2\n255\n") + std::string("\xff\x00\x00\x00\xff\x00\x00\x00\xff\xff\xff\xff", 12));
+  writeText(f, std::string("P6\n2 2\n255\n") +
+                   std::string("\xff\x00\x00\x00\xff\x00\x00\x00\xff\xff\xff\xff", 12));
   G3Xpnm* img = nullptr;
   ASSERT_TRUE(g3x_ImageRead(&img, f.c_str(), G3X_NO_MPEG_SETUP, G3X_RELOAD));
   EXPECT_EQ(img->layer, 3);
@@ -126,7 +129,8 @@ TEST(G3xPnm, ErrorsLeaveNothingBehind) {
   writeText(scratch() + "/not.ppm", "GIF89a");
   EXPECT_FALSE(g3x_PnmRead(&img, (scratch() + "/not.ppm").c_str(), G3X_NO_MPEG_SETUP));
   EXPECT_EQ(img, nullptr);
-  EXPECT_FALSE(g3x_ImageRead(&img, (scratch() + "/not.ppm").c_str(), G3X_NO_MPEG_SETUP, G3X_RELOAD));
+  EXPECT_FALSE(
+      g3x_ImageRead(&img, (scratch() + "/not.ppm").c_str(), G3X_NO_MPEG_SETUP, G3X_RELOAD));
   ASSERT_TRUE(g3x_PnmAlloc(&img, 2, 2, 3, 256));
   char none[] = "";
   const std::string nowhere = scratch() + "/no/such/dir/out.ppm";

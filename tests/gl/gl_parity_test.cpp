@@ -6,19 +6,19 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <thread>
 #include <glm/trigonometric.hpp>
+#include <thread>
 
-#include "illum/gl/shader.h"
+#include "gl/mesh_topology.h"
+#include "illum/cpu/render.h"
 #include "illum/gl/context.h"
 #include "illum/gl/headless.h"
 #include "illum/gl/renderer.h"
-#include "gl/mesh_topology.h"
+#include "illum/gl/shader.h"
+#include "illum/io/scene_files.h"
 #include "illum/primitives.h"
-#include "illum/cpu/render.h"
 #include "illum/scene_file.h"
 #include "illum/shading/shading.h"
-#include "illum/io/scene_files.h"
 
 using namespace illum;
 
@@ -32,7 +32,8 @@ double fractionWithin(const Image8& a, const Image8& b, int tol, int* worst = nu
   const int n = a.width * a.height;
   for (int p = 0; p < n; ++p) {
     int d = 0;
-    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.rgb[p * 3 + k]) - int(b.rgb[p * 3 + k])));
+    for (int k = 0; k < 3; ++k)
+      d = std::max(d, std::abs(int(a.rgb[p * 3 + k]) - int(b.rgb[p * 3 + k])));
     ok += d <= tol;
     w = std::max(w, d);
   }
@@ -96,7 +97,8 @@ TEST(GlParity, SharedFormulasEvaluatedByGlslEqualTheCpp) {
       vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
       gl_Position = vec4(p, 0.0, 1.0);
     })";
-  const GLuint prog = gl::buildProgram("parity", gl::assembleStage(vert, false), gl::assembleStage(body, false));
+  const GLuint prog =
+      gl::buildProgram("parity", gl::assembleStage(vert, false), gl::assembleStage(body, false));
   GLuint vao = 0;
   glGenVertexArrays(1, &vao);
   for (int model = 0; model < 4; ++model) {
@@ -150,7 +152,8 @@ TEST(GlParity, TransformedSpheresNearPlaneAndManyLights) {
   Scene s;
   s.camera.position = glm::vec3(2.0f, -3.0f, 1.0f);
   s.camera.near = 2.5f;  // cuts into the first ellipsoid: its inside shows
-  Object e = Object::sphere(glm::vec3(0.0f), 1.0f, Material(glm::vec3(0.9f, 0.5f, 0.2f), 0.1f, 0.6f, 0.5f, 0.7f));
+  Object e = Object::sphere(glm::vec3(0.0f), 1.0f,
+                            Material(glm::vec3(0.9f, 0.5f, 0.2f), 0.1f, 0.6f, 0.5f, 0.7f));
   e.worldFromObject = glm::mat4(glm::vec4(1.5f, 0, 0, 0), glm::vec4(0, 0.7f, 0.3f, 0),
                                 glm::vec4(0, 0, 1.0f, 0), glm::vec4(0, 0, 0, 1));
   s.objects.push_back(e);
@@ -170,7 +173,8 @@ TEST(GlParity, PerVertexDiffersFromPerPixelWhereTheoryPredicts) {
   // vertices cannot reproduce a highlight smaller than a facet, so the two differ there;
   // far from the highlight, on a diffuse-only material, they nearly agree.
   Scene s;
-  Object coarse = Object::meshObject(makeSphere(1.0f, 12), Material(glm::vec3(0.2f, 0.4f, 0.9f), 0.1f, 0.6f, 0.8f, 0.95f));
+  Object coarse = Object::meshObject(
+      makeSphere(1.0f, 12), Material(glm::vec3(0.2f, 0.4f, 0.9f), 0.1f, 0.6f, 0.8f, 0.95f));
   s.objects.push_back(coarse);
   const RenderOptions o(160, 120);
   const Image8 pix = to8bit(headless().render(s, o, gl::Shading::PerPixel));
@@ -179,7 +183,8 @@ TEST(GlParity, PerVertexDiffersFromPerPixelWhereTheoryPredicts) {
   // highlight is at its peak there; Gouraud only sees it at vertices.
   const int cx = 80, cy = 60;
   int dmax = 0;
-  for (int k = 0; k < 3; ++k) dmax = std::max(dmax, std::abs(pix.at(cx, cy)[k] - ver.at(cx, cy)[k]));
+  for (int k = 0; k < 3; ++k)
+    dmax = std::max(dmax, std::abs(pix.at(cx, cy)[k] - ver.at(cx, cy)[k]));
   EXPECT_GT(dmax, 20) << "the highlight should differ strongly between the two modes";
   // Per-pixel equals the CPU renderer on the same coarse mesh.
   EXPECT_GE(fractionWithin(pix, to8bit(render(s, o)), 3), 0.99);
@@ -193,8 +198,9 @@ TEST(GlParity, PerVertexDiffersFromPerPixelWhereTheoryPredicts) {
 TEST(GlErrors, BrokenShaderGivesAOneLineErrorWithTheDriverLog) {
   headless().makeCurrent();
   try {
-    gl::buildProgram("broken", gl::assembleStage("void main() { gl_Position = vec4(undefinedThing); }", false),
-                     gl::assembleStage("out vec4 c; void main() { c = vec4(1.0); }", false));
+    gl::buildProgram(
+        "broken", gl::assembleStage("void main() { gl_Position = vec4(undefinedThing); }", false),
+        gl::assembleStage("out vec4 c; void main() { c = vec4(1.0); }", false));
     FAIL() << "a broken shader must throw";
   } catch (const gl::GlError& e) {
     const std::string m = e.what();
@@ -268,7 +274,8 @@ TEST(GlCulling, SolidsSeenFromOutsideAreCulledWithTheSamePixels) {
   Scene s;
   const Material red(glm::vec3(0.85f, 0.25f, 0.15f), 0.1f, 0.5f, 0.5f, 0.8f);
   s.objects.push_back(Object::meshObject(makeTorus(1.5f, 0.6f, 64), red));
-  Object cube = Object::meshObject(makeCube(1.0f, 2), Material(glm::vec3(0.2f, 0.6f, 0.9f), 0.1f, 0.6f, 0.4f, 0.6f));
+  Object cube = Object::meshObject(makeCube(1.0f, 2),
+                                   Material(glm::vec3(0.2f, 0.6f, 0.9f), 0.1f, 0.6f, 0.4f, 0.6f));
   // A mirroring placement reverses the winding on screen: culling must follow it.
   cube.worldFromObject = glm::mat4(glm::vec4(-1.2f, 0, 0, 0), glm::vec4(0, 0.8f, 0.2f, 0),
                                    glm::vec4(0, 0, 1.0f, 0), glm::vec4(0.5f, -2.0f, 1.0f, 1));
@@ -293,7 +300,8 @@ TEST(GlCulling, NotFromInsideASolidNorWhereTheNearPlaneOpensIt) {
   headless().makeCurrent();
   Scene s;
   // A big sphere around the camera: only its inside (back faces) can be seen.
-  s.objects.push_back(Object::meshObject(makeSphere(20.0f, 48), Material(glm::vec3(0.3f, 0.7f, 0.4f), 0.2f, 0.6f, 0.3f, 0.5f)));
+  s.objects.push_back(Object::meshObject(
+      makeSphere(20.0f, 48), Material(glm::vec3(0.3f, 0.7f, 0.4f), 0.2f, 0.6f, 0.3f, 0.5f)));
   s.objects.push_back(Object::meshObject(makeTorus(1.5f, 0.6f, 48), Material()));
   gl::Renderer r;
   r.setScene(s);
@@ -348,14 +356,19 @@ TEST(GlCulling, CpuCullingDropsTrianglesButNoPixel) {
   headless().makeCurrent();
   Scene s;
   const Material red(glm::vec3(0.85f, 0.25f, 0.15f), 0.1f, 0.5f, 0.5f, 0.8f);
-  s.objects.push_back(Object::meshObject(makeTorus(1.5f, 0.6f, 300), red));  // 90,000 small triangles
-  Object cube = Object::meshObject(makeCube(1.0f, 40), Material(glm::vec3(0.2f, 0.6f, 0.9f), 0.1f, 0.6f, 0.4f, 0.6f));
-  cube.worldFromObject = glm::mat4(glm::vec4(-1.2f, 0, 0, 0), glm::vec4(0, 0.8f, 0.2f, 0),
-                                   glm::vec4(0, 0, 1.0f, 0), glm::vec4(0.5f, -2.0f, 1.0f, 1));  // mirroring
+  s.objects.push_back(
+      Object::meshObject(makeTorus(1.5f, 0.6f, 300), red));  // 90,000 small triangles
+  Object cube = Object::meshObject(makeCube(1.0f, 40),
+                                   Material(glm::vec3(0.2f, 0.6f, 0.9f), 0.1f, 0.6f, 0.4f, 0.6f));
+  cube.worldFromObject =
+      glm::mat4(glm::vec4(-1.2f, 0, 0, 0), glm::vec4(0, 0.8f, 0.2f, 0), glm::vec4(0, 0, 1.0f, 0),
+                glm::vec4(0.5f, -2.0f, 1.0f, 1));  // mirroring
   s.objects.push_back(cube);
-  Object plane = Object::meshObject(makePlane(6.0f, 120), red);  // open: two-sided, seen at a grazing angle
-  plane.worldFromObject = glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0.15f, 0.99f, 0), glm::vec4(0, -0.99f, 0.15f, 0),
-                                    glm::vec4(-1.0f, 1.0f, -1.5f, 1));
+  Object plane =
+      Object::meshObject(makePlane(6.0f, 120), red);  // open: two-sided, seen at a grazing angle
+  plane.worldFromObject =
+      glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0.15f, 0.99f, 0),
+                glm::vec4(0, -0.99f, 0.15f, 0), glm::vec4(-1.0f, 1.0f, -1.5f, 1));
   s.objects.push_back(plane);
   gl::Renderer r;
   r.setScene(s);
@@ -372,8 +385,10 @@ TEST(GlCulling, CpuCullingDropsTrianglesButNoPixel) {
   drawCpuCulled(r, s, 320, 240, gl::CpuCulling::Always, &n, gl::Shading::PerPixel, true);
   EXPECT_EQ(n, all) << "a wireframe's lines are not sampled at pixel centres: nothing dropped";
   drawCpuCulled(r, s, 320, 240, gl::CpuCulling::Auto, &n);
-  if (r.softwareRasterizer()) EXPECT_LT(n, all) << "Auto culls the large torus on a software rasteriser";
-  else EXPECT_EQ(n, all);
+  if (r.softwareRasterizer())
+    EXPECT_LT(n, all) << "Auto culls the large torus on a software rasteriser";
+  else
+    EXPECT_EQ(n, all);
 }
 
 TEST(GlCulling, CpuCullingWithTheEyeAmongTheTriangles) {
@@ -381,10 +396,12 @@ TEST(GlCulling, CpuCullingWithTheEyeAmongTheTriangles) {
   Scene s;
   // The eye inside a tessellated sphere, a torus cut by the near plane and partly behind the
   // eye, a plane running under the eye to the far plane.
-  s.objects.push_back(Object::meshObject(makeSphere(20.0f, 200), Material(glm::vec3(0.3f, 0.7f, 0.4f), 0.2f, 0.6f, 0.3f, 0.5f)));
+  s.objects.push_back(Object::meshObject(
+      makeSphere(20.0f, 200), Material(glm::vec3(0.3f, 0.7f, 0.4f), 0.2f, 0.6f, 0.3f, 0.5f)));
   s.objects.push_back(Object::meshObject(makeTorus(3.0f, 1.0f, 200), Material()));
   s.objects.back().worldFromObject[3] = glm::vec4(3.5f, 3.5f, 3.5f, 1);
-  Object floor = Object::meshObject(makePlane(200.0f, 150), Material(glm::vec3(0.8f), 0.1f, 0.7f, 0.2f, 0.3f));
+  Object floor =
+      Object::meshObject(makePlane(200.0f, 150), Material(glm::vec3(0.8f), 0.1f, 0.7f, 0.2f, 0.3f));
   floor.worldFromObject[3] = glm::vec4(0, 0, -1.0f, 1);
   s.objects.push_back(floor);
   s.camera.near = 0.5f;
@@ -439,7 +456,8 @@ TEST(GlParity, SpheresCutByTheFarPlane) {
   expectGlMatchesCpu(s, 160, 120);
   // The eye inside the proxy but outside the sphere, and inside the sphere: the proxy's
   // back faces then also pass behind the eye (no near clipping with depth clamp).
-  s.objects[0] = Object::sphere(glm::vec3(0.0f), 1.0f, Material(glm::vec3(0.3f, 0.6f, 0.9f), 0.1f, 0.6f, 0.5f, 0.7f));
+  s.objects[0] = Object::sphere(glm::vec3(0.0f), 1.0f,
+                                Material(glm::vec3(0.3f, 0.6f, 0.9f), 0.1f, 0.6f, 0.5f, 0.7f));
   s.camera.fovy = 60.0f;
   s.camera.near = 0.05f;
   s.camera.position = glm::vec3(0.75f, 0.7f, 0.6f);  // 1.19 from the centre

@@ -9,15 +9,15 @@
 #include <random>
 #include <vector>
 
-#include "illum/primitives.h"
 #include "gl/screen_culling.h"
+#include "illum/primitives.h"
 
 using namespace illum;
 
 namespace {
 
 struct Projected {
-  bool front;    // every corner has w > 0
+  bool front;  // every corner has w > 0
   double x[3], y[3];
   bool outsideOnePlane;
 };
@@ -29,8 +29,8 @@ Projected project(const glm::mat4& A, const std::vector<glm::vec3>& p, glm::uvec
   for (int k = 0; k < 3; ++k) {
     const glm::dvec4 c = glm::dmat4(A) * glm::dvec4(glm::dvec3(p[t[k]]), 1.0);
     unsigned out = 0;
-    out |= (c.x > c.w) << 0 | (c.x < -c.w) << 1 | (c.y > c.w) << 2 | (c.y < -c.w) << 3 | (c.z > c.w) << 4 |
-           (c.z < -c.w) << 5;
+    out |= (c.x > c.w) << 0 | (c.x < -c.w) << 1 | (c.y > c.w) << 2 | (c.y < -c.w) << 3 |
+           (c.z > c.w) << 4 | (c.z < -c.w) << 5;
     all &= out;
     if (c.w <= 0) {
       r.front = false;
@@ -54,8 +54,10 @@ bool coversACentre(const Projected& q, int W, int H) {
   const double s = area2(q) > 0 ? 1.0 : -1.0;
   const double x0 = std::min({q.x[0], q.x[1], q.x[2]}), x1 = std::max({q.x[0], q.x[1], q.x[2]});
   const double y0 = std::min({q.y[0], q.y[1], q.y[2]}), y1 = std::max({q.y[0], q.y[1], q.y[2]});
-  for (int j = std::max(0, (int)std::floor(y0) - 1); j <= std::min(H - 1, (int)std::ceil(y1) + 1); ++j)
-    for (int i = std::max(0, (int)std::floor(x0) - 1); i <= std::min(W - 1, (int)std::ceil(x1) + 1); ++i) {
+  for (int j = std::max(0, (int)std::floor(y0) - 1); j <= std::min(H - 1, (int)std::ceil(y1) + 1);
+       ++j)
+    for (int i = std::max(0, (int)std::floor(x0) - 1); i <= std::min(W - 1, (int)std::ceil(x1) + 1);
+         ++i) {
       const double px = i + 0.5, py = j + 0.5;
       bool in = true;
       for (int k = 0; k < 3 && in; ++k) {
@@ -72,7 +74,8 @@ struct Tally {
 };
 
 // Runs cullTriangles and checks it against the brute force; returns the counts.
-Tally check(const std::vector<glm::vec3>& p, const std::vector<glm::uvec3>& tris, const ScreenCullOptions& o) {
+Tally check(const std::vector<glm::vec3>& p, const std::vector<glm::uvec3>& tris,
+            const ScreenCullOptions& o) {
   ScreenCullScratch scratch;
   std::vector<glm::uvec3> kept(tris.size());
   const std::size_t n = cullTriangles(p, tris, o, scratch, kept.data());
@@ -99,9 +102,10 @@ Tally check(const std::vector<glm::vec3>& p, const std::vector<glm::uvec3>& tris
     }
     if (must) {
       ++tally.mustKeep;
-      EXPECT_TRUE(isKept[t]) << "triangle " << t << " covers a pixel centre but was dropped: (" << q.x[0]
-                             << ", " << q.y[0] << "), (" << q.x[1] << ", " << q.y[1] << "), (" << q.x[2] << ", "
-                             << q.y[2] << "), winding " << o.cullWinding;
+      EXPECT_TRUE(isKept[t]) << "triangle " << t << " covers a pixel centre but was dropped: ("
+                             << q.x[0] << ", " << q.y[0] << "), (" << q.x[1] << ", " << q.y[1]
+                             << "), (" << q.x[2] << ", " << q.y[2] << "), winding "
+                             << o.cullWinding;
     } else {
       ++tally.mayDrop;
       tally.dropped += !isKept[t];
@@ -155,7 +159,8 @@ TEST(ScreenCulling, PerspectiveMeshesAroundAndBehindTheEye) {
   for (int t = 0; t < 30000; ++t) {
     const glm::vec3 c(u(rng), u(rng), u(rng));
     auto& spread = (t % 3 == 0) ? big : small;
-    for (int k = 0; k < 3; ++k) p.push_back(c + (k ? glm::vec3(spread(rng), spread(rng), spread(rng)) : glm::vec3(0)));
+    for (int k = 0; k < 3; ++k)
+      p.push_back(c + (k ? glm::vec3(spread(rng), spread(rng), spread(rng)) : glm::vec3(0)));
     const unsigned b = static_cast<unsigned>(3 * t);
     tris.emplace_back(b, b + 1, b + 2);
   }
@@ -195,8 +200,10 @@ TEST(ScreenCulling, RangesGiveTheSameTrianglesAsTheWholeMesh) {
 }
 
 TEST(ScreenCulling, NonFiniteAndHugeCoordinatesAreKept) {
-  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
-  const std::vector<glm::vec3> p = {{0, 0, 0}, {nan, 0, 0}, {0, 1e-3f, 0}, {inf, 0, 0}, {1e30f, 1e30f, 0}, {1e-3f, 0, 0}};
+  const float inf = std::numeric_limits<float>::infinity(),
+              nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<glm::vec3> p = {{0, 0, 0},   {nan, 0, 0},       {0, 1e-3f, 0},
+                                    {inf, 0, 0}, {1e30f, 1e30f, 0}, {1e-3f, 0, 0}};
   const std::vector<glm::uvec3> tris = {{0, 1, 2}, {0, 3, 2}, {0, 4, 5}};
   ScreenCullOptions o;
   o.width = 64;

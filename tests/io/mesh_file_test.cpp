@@ -7,8 +7,8 @@
 #include <assimp/postprocess.h>
 #include <gtest/gtest.h>
 
-#include "scratch_files.h"
 #include <sys/stat.h>
+#include "scratch_files.h"
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "illum/error.h"
 #include "gl/mesh_topology.h"
+#include "illum/error.h"
 #include "illum/primitives.h"
 
 namespace illum {

@@ -12,13 +12,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "illum/io/png_writer.h"
+#include "illum/cpu/render.h"
 #include "illum/error.h"
 #include "illum/image.h"
-#include "illum/io/output_file.h"
-#include "illum/cpu/render.h"
-#include "illum/scene_file.h"
 #include "illum/io/image_file.h"
+#include "illum/io/output_file.h"
+#include "illum/io/png_writer.h"
+#include "illum/scene_file.h"
 
 using namespace illum;
 namespace fs = std::filesystem;
@@ -108,7 +108,8 @@ TEST(OutputFile, MessagesNameThePathAndTheReason) {
     OutputFile out(dir() + "/no/such/folder/x.png");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), dir() + "/no/such/folder/x.png: cannot write file: No such file or directory");
+    EXPECT_EQ(std::string(e.what()),
+              dir() + "/no/such/folder/x.png: cannot write file: No such file or directory");
   }
   try {
     OutputFile out(dir());
@@ -145,13 +146,16 @@ TEST(PngEncoder, RowsGivenInAnyBandsGiveTheSamePicture) {
   img.width = 37;
   img.height = 211;  // several of the encoder's 64-row bands, and a partial one
   img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
-  for (std::size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<std::uint8_t>((i * 7919) >> 3);
+  for (std::size_t i = 0; i < img.rgb.size(); ++i)
+    img.rgb[i] = static_cast<std::uint8_t>((i * 7919) >> 3);
   const std::string whole = encodePng(img.rgb.data(), img.width, img.height);
   for (int step : {1, 5, 64, 100}) {
     std::string png;
-    PngEncoder enc(img.width, img.height, [&png](const char* d, std::size_t n) { png.append(d, n); });
+    PngEncoder enc(img.width, img.height,
+                   [&png](const char* d, std::size_t n) { png.append(d, n); });
     for (int y = 0; y < img.height; y += step)
-      enc.addRows(img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3, std::min(step, img.height - y));
+      enc.addRows(img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3,
+                  std::min(step, img.height - y));
     enc.finish();
     const std::string path = dir() + "/bands.png";
     writeFileAtomically(path, png);
@@ -186,7 +190,8 @@ TEST(RenderBands, BandsGiveThePixelsOfTheWholePicture) {
   });
   EXPECT_EQ(calls, 4);  // 16 + 16 + 16 + 5 rows
   EXPECT_EQ(next, 53);
-  for (std::size_t i = 0; i < whole.pixels.size(); ++i) ASSERT_EQ(whole.pixels[i], joined.pixels[i]) << i;
+  for (std::size_t i = 0; i < whole.pixels.size(); ++i)
+    ASSERT_EQ(whole.pixels[i], joined.pixels[i]) << i;
 }
 
 TEST(RenderPng, TheStreamedFileHoldsThePixelsOfRender) {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "scratch_files.h"
 #include <sys/stat.h>
+#include "scratch_files.h"
 
 #include <chrono>
 #include <cmath>
@@ -17,8 +17,8 @@
 
 #include "illum/error.h"
 #include "illum/image.h"
-#include "illum/texture.h"
 #include "illum/io/image_file.h"
+#include "illum/texture.h"
 
 namespace illum {
 namespace {

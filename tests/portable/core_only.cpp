@@ -2,8 +2,8 @@
 // and lights one point with the course model, against the value computed by hand.
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <glm/geometric.hpp>
+#include <string>
 
 #include "illum/error.h"
 #include "illum/model.h"
@@ -17,15 +17,18 @@ int main() {
     "lights": [{"position": [0, 0, 10], "diffuse": [1, 1, 1], "specular": [1, 1, 1]}],
     "objects": [{"shape": "sphere", "radius": 1,
                  "material": {"color": [1, 0.5, 0.25], "ambi": 0.2, "diff": 0.5, "spec": 0.4, "shine": 0.5}}]
-  })", "inline.json");
+  })",
+                             "inline.json");
   const Material& m = s.objects.at(0).material;
   ShadingContext ctx;
   ctx.sceneAmbient = s.ambient;
-  const glm::vec3 c = shadePoint(ctx, m, glm::vec3(0), glm::vec3(0, 0, 1), glm::vec3(0, 0, 10), s.lights);
+  const glm::vec3 c =
+      shadePoint(ctx, m, glm::vec3(0), glm::vec3(0, 0, 1), glm::vec3(0, 0, 10), s.lights);
   // model.md §2 with N = w = w_r = -u: ambi·col + diff·col·1 + spec·shine·1 (white light).
   const glm::vec3 expect = 0.2f * m.color + 0.5f * m.color + glm::vec3(0.4f * 0.5f);
   if (glm::length(c - expect) > 1e-5f) {
-    std::printf("shade gave (%g %g %g), expected (%g %g %g)\n", c.x, c.y, c.z, expect.x, expect.y, expect.z);
+    std::printf("shade gave (%g %g %g), expected (%g %g %g)\n", c.x, c.y, c.z, expect.x, expect.y,
+                expect.z);
     return 1;
   }
   try {

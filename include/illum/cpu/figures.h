@@ -2,8 +2,8 @@
 // The figures of the course, made by illum itself: the shine figure, the decomposition
 // into ambient / diffuse / specular, and the plot of the highlight's falloff.
 
-#include "illum/image.h"
 #include "illum/cpu/render.h"
+#include "illum/image.h"
 #include "illum/scene.h"
 
 namespace illum {

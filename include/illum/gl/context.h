@@ -39,10 +39,10 @@ enum class Profile {
 std::unique_ptr<Context> createHeadlessContext(Profile profile = Profile::Core);
 
 /// For programs that draw frame after frame (the viewer, libg3x programs, the benchmarks,
-/// a program-API program drawing big meshes): keeps the memory freed at the end of a frame in the process (glibc's trim
-/// threshold raised to 512 MiB) instead of handing it back to the system. A software
-/// rasteriser (llvmpipe) allocates and frees its per-frame memory every frame, and faulting
-/// it in again doubled the frame time of a million-triangle mesh on this project's machine
+/// a program-API program drawing big meshes): keeps the memory freed at the end of a frame in the
+/// process (glibc's trim threshold raised to 512 MiB) instead of handing it back to the system. A
+/// software rasteriser (llvmpipe) allocates and frees its per-frame memory every frame, and
+/// faulting it in again doubled the frame time of a million-triangle mesh on this project's machine
 /// (docs/performance.md). Process-wide, so it is the application's choice: the renderer
 /// libraries (core, io, cpu, gl) never call it; applications do (the viewer, gl_bench), and
 /// so do the window layer's loops that run a program's frames for it (the program API,

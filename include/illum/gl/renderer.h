@@ -44,7 +44,7 @@ struct DrawOptions {
   std::optional<Model> model;      ///< overrides the scene's model when set
   int components = AllComponents;  ///< component mask (default all)
   Shading shading = Shading::PerPixel;
-  bool wireframe = false;          ///< polygons as lines (default filled)
+  bool wireframe = false;  ///< polygons as lines (default filled)
   /// Resolution of the tessellation that stands in for exact spheres in per-vertex mode
   /// (Gouraud needs vertices; default 32, as a typical glutSolidSphere call).
   int sphereResolution = 32;

@@ -14,6 +14,7 @@ std::string assembleStage(const char* body, bool withLighting, const char* defin
 /// The shared formulas, include/illum/shading/illumination.glsl, as compiled into the library.
 const char* illuminationGlsl();
 /// Compiles and links a program; throws GlError naming `name` with the driver's log.
-GLuint buildProgram(const std::string& name, const std::string& vertex, const std::string& fragment);
+GLuint buildProgram(const std::string& name, const std::string& vertex,
+                    const std::string& fragment);
 
 }  // namespace illum::gl

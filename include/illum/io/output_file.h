@@ -28,10 +28,10 @@ class OutputFile {
  private:
   std::string path_;
   int fd_ = -1;
-  bool direct_ = false;    ///< writing straight into a non-regular target (or stdout)
-  bool anonymous_ = false; ///< O_TMPFILE: no name until commit
-  std::string tmpName_;    ///< the temporary name (rename fallback), registered for cleanup
-  int slot_ = -1;          ///< cleanup registry slot of tmpName_
+  bool direct_ = false;     ///< writing straight into a non-regular target (or stdout)
+  bool anonymous_ = false;  ///< O_TMPFILE: no name until commit
+  std::string tmpName_;     ///< the temporary name (rename fallback), registered for cleanup
+  int slot_ = -1;           ///< cleanup registry slot of tmpName_
   bool committed_ = false;
   void discard();
 };

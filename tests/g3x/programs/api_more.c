@@ -29,7 +29,8 @@ static void init(void) {
   g3x_SetPerspective(40., 100., 1.);
   g3x_SetCameraSpheric(0.25 * PI, 0.25 * PI, 6., (G3Xpoint){0., 0., 0.});
   g3x_SetLightPosition(10., 10., 10.);
-  check(fabs(180. * DegToRad - PI) < 1e-12 && fabs(PI_2 * RadToDeg - 90.) < 1e-9, "DegToRad/RadToDeg constants");
+  check(fabs(180. * DegToRad - PI) < 1e-12 && fabs(PI_2 * RadToDeg - 90.) < 1e-9,
+        "DegToRad/RadToDeg constants");
   check(sizeof(uint) == sizeof(unsigned int) && sizeof(uchar) == 1, "uint/uchar");
   check(fabs(g3x_Degcos(60.) - 0.5) < 1e-12, "g3x_Degcos(60)");
 }
@@ -50,7 +51,8 @@ static void ctrl(void) {
   check(fabs(g3x_GetScrollCursor(anonymous) - 0.25) < 1e-12, "anonymous cursor 0.25");
   check(fabs(g3x_GetScrollCursor(bound) - 0.25) < 1e-12, "cursor of 0.5 in [0, 2]");
   check(fabs(g3x_GetScrollCursor(curved) - sqrt(0.5)) < 1e-12, "cursor of 0.5 with mf = 2");
-  check(g3x_GetButton() == -1 && g3x_GetSwitch() == -1 && g3x_GetPopUp() == -1, "nothing pressed yet");
+  check(g3x_GetButton() == -1 && g3x_GetSwitch() == -1 && g3x_GetPopUp() == -1,
+        "nothing pressed yet");
   check(g3x_GetClic() == NULL, "no click yet");
   check(g3x_GetMousePosition().x == 0. && g3x_GetMousePosition().y == 0., "mouse at (0, 0)");
   check(fabs(g3x_GetMouseSpeed() - 0.005) < 1e-15, "mouse speed 0.005");
@@ -68,7 +70,7 @@ static void ctrl(void) {
 static void draw(void) {
   G3Xcolor map[6];
   g3x_ColorMapHSV360(map, 6);
-  g3x_Material(map[2], 0.2, 0.6, 0.4, 0.5, 1.);  /* green */
+  g3x_Material(map[2], 0.2, 0.6, 0.4, 0.5, 1.); /* green */
   glutSolidSphere(1., 32, 16);
   g3x_SetFontAttributes('m', 'n', 'l');
   g3x_StaticTextBox(20, 40, 6, G3Xw, G3Xrb, 2, "box %d", 1);

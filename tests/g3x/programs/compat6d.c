@@ -5,7 +5,8 @@
 static void init(void) {
   G3Xcamera* c;
   G3Xlight* l;
-  printf("light-after-main %.4f %.4f %.4f\n", g3x_GetLight()->pos.x, g3x_GetLight()->pos.y, g3x_GetLight()->pos.z);
+  printf("light-after-main %.4f %.4f %.4f\n", g3x_GetLight()->pos.x, g3x_GetLight()->pos.y,
+         g3x_GetLight()->pos.z);
   g3x_SetCameraCartesian((G3Xpoint){5., 2., 3.}, (G3Xpoint){0., 0., 0.});
   c = g3x_GetCamera();
   printf("camera-cartesian %.4f %.4f %.4f\n", c->pos->x, c->pos->y, c->pos->z);

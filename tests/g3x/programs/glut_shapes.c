@@ -16,9 +16,10 @@ static void init(void) {
   g3x_SetCameraCartesian(pos, tar);
   g3x_SetLightPosition(-4., -10., 8.);
   printf("length %d height %d char %d window %d %d screen %d %d win %d mods %d elapsed %d\n",
-         glutBitmapLength(GLUT_BITMAP_HELVETICA_18, text), glutBitmapHeight(GLUT_BITMAP_HELVETICA_18),
-         glutBitmapWidth(GLUT_BITMAP_HELVETICA_18, 'g'), glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT),
-         glutGet(GLUT_SCREEN_WIDTH), glutGet(GLUT_SCREEN_HEIGHT), glutGetWindow(), glutGetModifiers(),
+         glutBitmapLength(GLUT_BITMAP_HELVETICA_18, text),
+         glutBitmapHeight(GLUT_BITMAP_HELVETICA_18), glutBitmapWidth(GLUT_BITMAP_HELVETICA_18, 'g'),
+         glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT), glutGet(GLUT_SCREEN_WIDTH),
+         glutGet(GLUT_SCREEN_HEIGHT), glutGetWindow(), glutGetModifiers(),
          glutGet(GLUT_ELAPSED_TIME));
   fflush(stdout);
 }

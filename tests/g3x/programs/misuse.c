@@ -4,7 +4,10 @@
 
 static void nothing(void) {}
 static void late(void) { g3x_SetDrawFunction(nothing); }
-static void draw(void) { g3x_Material(G3Xw, .2, .6, .2, .5, 0.); glutSolidCube(1.); }
+static void draw(void) {
+  g3x_Material(G3Xw, .2, .6, .2, .5, 0.);
+  glutSolidCube(1.);
+}
 
 int main(int argc, char** argv) {
   (void)argc;

@@ -15,9 +15,9 @@
 #define FF_LIGHT_Z 8.0
 
 static void ff_scene(void) {
-  const G3Xcolor red = {1.f, 0.f, 0.f, 1.f}, gold = {1.f, .75f, .2f, 1.f}, blue = {.2f, .4f, 1.f, 1.f},
-                 green = {.2f, .9f, .3f, 1.f}, grey = {.8f, .8f, .8f, 1.f},
-                 copper = {.85f, .45f, .25f, 1.f};
+  const G3Xcolor red = {1.f, 0.f, 0.f, 1.f}, gold = {1.f, .75f, .2f, 1.f},
+                 blue = {.2f, .4f, 1.f, 1.f}, green = {.2f, .9f, .3f, 1.f},
+                 grey = {.8f, .8f, .8f, 1.f}, copper = {.85f, .45f, .25f, 1.f};
   g3x_Material(red, 0.2f, 0.6f, 0.9f, 0.4f, 1.f);
   glPushMatrix();
   glTranslated(-1.4, -0.6, 0.);

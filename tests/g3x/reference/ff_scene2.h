@@ -23,17 +23,26 @@
 #define FF_BKG 0.25f
 /* 6e: the eye is target + dist (cos θ cos φ, sin θ cos φ, sin φ); the light is about the
    origin. */
-#define FF_EYE                                                                                   \
-  {FF_TX + FF_DIST * cos(FF_THETA) * cos(FF_PHI), FF_TY + FF_DIST * sin(FF_THETA) * cos(FF_PHI), \
-   FF_TZ + FF_DIST * sin(FF_PHI)}
-#define FF_TARGET {FF_TX, FF_TY, FF_TZ}
-#define FF_UP {0., 0., cos(FF_PHI) > 0. ? 1. : -1.}
-#define FF_LIGHT                                                                                 \
-  {FF_LDIST * cos(FF_LTHETA) * cos(FF_LPHI), FF_LDIST * sin(FF_LTHETA) * cos(FF_LPHI),           \
-   FF_LDIST * sin(FF_LPHI)}
-#define FF_LIGHT_AMBIENT {0.5f, 0.5f, 0.5f, 0.f}
-#define FF_LIGHT_DIFFUSE {1.f, 0.9f, 0.8f, 0.f}
-#define FF_LIGHT_SPECULAR {0.8f, 0.8f, 1.f, 0.f}
+#define FF_EYE                                                                                  \
+  {                                                                                             \
+    FF_TX + FF_DIST *cos(FF_THETA) * cos(FF_PHI), FF_TY + FF_DIST *sin(FF_THETA) * cos(FF_PHI), \
+        FF_TZ + FF_DIST *sin(FF_PHI)                                                            \
+  }
+#define FF_TARGET \
+  { FF_TX, FF_TY, FF_TZ }
+#define FF_UP \
+  { 0., 0., cos(FF_PHI) > 0. ? 1. : -1. }
+#define FF_LIGHT                                                                      \
+  {                                                                                   \
+    FF_LDIST *cos(FF_LTHETA) * cos(FF_LPHI), FF_LDIST *sin(FF_LTHETA) * cos(FF_LPHI), \
+        FF_LDIST *sin(FF_LPHI)                                                        \
+  }
+#define FF_LIGHT_AMBIENT \
+  { 0.5f, 0.5f, 0.5f, 0.f }
+#define FF_LIGHT_DIFFUSE \
+  { 1.f, 0.9f, 0.8f, 0.f }
+#define FF_LIGHT_SPECULAR \
+  { 0.8f, 0.8f, 1.f, 0.f }
 
 /* A parametric unit sphere, n x p quads, normal = position (the course's canonical shape). */
 static void ff_param_sphere(int n, int p) {
@@ -52,8 +61,8 @@ static void ff_param_sphere(int n, int p) {
 }
 
 static void ff_scene(void) {
-  const G3Xcolor cyan = {0.f, 1.f, 1.f, 1.f}, orange = {1.f, 0.5f, 0.f, 1.f}, white = {1.f, 1.f, 1.f, 1.f},
-                 glass = {0.6f, 0.2f, 1.f, 0.5f};
+  const G3Xcolor cyan = {0.f, 1.f, 1.f, 1.f}, orange = {1.f, 0.5f, 0.f, 1.f},
+                 white = {1.f, 1.f, 1.f, 1.f}, glass = {0.6f, 0.2f, 1.f, 0.5f};
   g3x_Material(cyan, 0.2f, 0.7f, 0.8f, 0.7f, 1.f);
   glPushMatrix();
   glTranslated(0., 0., 0.);

@@ -15,7 +15,8 @@ typedef struct {
 
 /* libg3x 6d's g3x_Material: ambient, diffuse, specular = coefficient times colour, alpha
    `alpha`, shininess 128 shine, front and back. */
-static void g3x_Material(G3Xcolor col, float ambi, float diff, float spec, float shine, float alpha) {
+static void g3x_Material(G3Xcolor col, float ambi, float diff, float spec, float shine,
+                         float alpha) {
   GLfloat c[4] = {ambi * col.r, ambi * col.g, ambi * col.b, alpha};
   glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, c);
   c[0] = diff * col.r, c[1] = diff * col.g, c[2] = diff * col.b;
@@ -35,17 +36,27 @@ static void g3x_Material(G3Xcolor col, float ambi, float diff, float spec, float
 #include FF_SCENE_H
 
 #ifndef FF_EYE
-#define FF_EYE {FF_DIST * cos(FF_THETA) * cos(FF_PHI), FF_DIST * sin(FF_THETA) * cos(FF_PHI), FF_DIST * sin(FF_PHI)}
-#define FF_TARGET {0., 0., 0.}
-#define FF_UP {0., 0., cos(FF_PHI) > 0. ? 1. : -1.}
+#define FF_EYE                                                                  \
+  {                                                                             \
+    FF_DIST *cos(FF_THETA) * cos(FF_PHI), FF_DIST *sin(FF_THETA) * cos(FF_PHI), \
+        FF_DIST *sin(FF_PHI)                                                    \
+  }
+#define FF_TARGET \
+  { 0., 0., 0. }
+#define FF_UP \
+  { 0., 0., cos(FF_PHI) > 0. ? 1. : -1. }
 #endif
 #ifndef FF_LIGHT
-#define FF_LIGHT {FF_LIGHT_X, FF_LIGHT_Y, FF_LIGHT_Z}
+#define FF_LIGHT \
+  { FF_LIGHT_X, FF_LIGHT_Y, FF_LIGHT_Z }
 #endif
 #ifndef FF_LIGHT_AMBIENT
-#define FF_LIGHT_AMBIENT {1.f, 1.f, 1.f, 0.f}
-#define FF_LIGHT_DIFFUSE {1.f, 1.f, 1.f, 0.f}
-#define FF_LIGHT_SPECULAR {1.f, 1.f, 1.f, 0.f}
+#define FF_LIGHT_AMBIENT \
+  { 1.f, 1.f, 1.f, 0.f }
+#define FF_LIGHT_DIFFUSE \
+  { 1.f, 1.f, 1.f, 0.f }
+#define FF_LIGHT_SPECULAR \
+  { 1.f, 1.f, 1.f, 0.f }
 #endif
 #ifndef FF_BKG
 #define FF_BKG 0.f
@@ -69,7 +80,7 @@ static void display(void) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  gluPerspective(FF_FOVY, (GLfloat)FF_W / (GLfloat)FF_H, FF_ZNEAR, FF_ZFAR);  /* libg3x's reshape */
+  gluPerspective(FF_FOVY, (GLfloat)FF_W / (GLfloat)FF_H, FF_ZNEAR, FF_ZFAR); /* libg3x's reshape */
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   gluLookAt(eye[0], eye[1], eye[2], target[0], target[1], target[2], up[0], up[1], up[2]);
@@ -95,8 +106,7 @@ static void display(void) {
 }
 
 int main(int argc, char** argv) {
-  const GLfloat la[4] = FF_LIGHT_AMBIENT, ld[4] = FF_LIGHT_DIFFUSE,
-                ls[4] = FF_LIGHT_SPECULAR;
+  const GLfloat la[4] = FF_LIGHT_AMBIENT, ld[4] = FF_LIGHT_DIFFUSE, ls[4] = FF_LIGHT_SPECULAR;
   if (argc > 1) out = argv[1];
   glutInit(&argc, argv);
   glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
