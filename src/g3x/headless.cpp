@@ -17,7 +17,7 @@ int runHeadless(const char* out) {
     const int frames = window::headlessFrames("G3X_FRAMES", 0, 0);
     window::HeadlessRun run;
     run.profile = gl::Profile::Compatibility;
-    run.area = window::DrawingArea::Rgba8;
+    run.area = gl::ColorFormat::Rgba8;
     run.width = s.width;
     run.height = s.height;
     run.frames = frames > 0 ? frames : 1;

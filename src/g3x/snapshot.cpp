@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "illum/error.h"
-#include "illum/gl/framebuffer8.h"
+#include "illum/gl/framebuffer.h"
 #include "illum/io/snapshot.h"
 #include "runtime.h"
 

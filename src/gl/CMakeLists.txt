@@ -18,7 +18,6 @@ add_library(illum_gl STATIC
   context_egl.cpp     # headless OpenGL through EGL (surfaceless Mesa or a GPU)
   frame_memory.cpp    # the allocator setting for big frames (the applications' choice)
   framebuffer.cpp     # offscreen framebuffers, read back or copied into a window
-  framebuffer8.cpp    # the 8-bit drawing area of legacy (libg3x) drawing, 8-bit readback
   gpu_mesh.cpp        # meshes in GPU buffers, drawn whole or CPU-culled range by range
   headless.cpp        # HeadlessRenderer (a context and a renderer as one object), renderGl
   mesh_topology.cpp   # whether a mesh bounds a solid (exact back-face culling)

@@ -1,9 +1,12 @@
-// Offscreen framebuffers (illum/gl/framebuffer.h): float colour and depth renderbuffers.
+// Offscreen framebuffers (illum/gl/framebuffer.h): colour (floats or bytes) and depth
+// renderbuffers, and their readback.
 
 #include "illum/gl/framebuffer.h"
 
 #include <epoxy/gl.h>
 
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -11,12 +14,14 @@
 
 namespace illum::gl {
 
-Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height) {
+Framebuffer::Framebuffer(int width, int height, ColorFormat format)
+    : width_(width), height_(height) {
   glGenFramebuffers(1, &fbo_);
   glGenRenderbuffers(1, &color_);
   glGenRenderbuffers(1, &depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, color_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+  glRenderbufferStorage(GL_RENDERBUFFER, format == ColorFormat::Float ? GL_RGBA32F : GL_RGBA8,
+                        width, height);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
@@ -47,6 +52,25 @@ Image Framebuffer::read() const {
       const float* p = &rgba[(static_cast<std::size_t>(height_ - 1 - y) * width_ + x) * 4];
       img.at(x, y) = glm::vec3(p[0], p[1], p[2]);
     }
+  return img;
+}
+
+Image8 Framebuffer::read8() const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  return readPixels8(width_, height_);
+}
+
+Image8 readPixels8(int width, int height) {
+  Image8 img;
+  img.width = width;
+  img.height = height;
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
+  std::vector<std::uint8_t> rgb(row * height);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  img.rgb.resize(rgb.size());
+  for (int y = 0; y < height; ++y)  // OpenGL's first row is the bottom one
+    std::memcpy(&img.rgb[y * row], &rgb[(height - 1 - y) * row], row);
   return img;
 }
 

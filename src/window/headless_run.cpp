@@ -9,7 +9,6 @@
 #include <memory>
 
 #include "illum/error.h"
-#include "illum/gl/framebuffer8.h"
 #include "illum/gl/renderer.h"  // gl::Framebuffer
 #include "illum/io/image_file.h"
 
@@ -29,21 +28,14 @@ int headlessFrames(const char* name, int min, int fallback) {
 
 void runHeadless(const HeadlessRun& run) {
   auto context = gl::createHeadlessContext(run.profile);
-  std::unique_ptr<gl::Framebuffer> floats;
-  std::unique_ptr<gl::Framebuffer8> bytes;
-  if (run.area == DrawingArea::Float)
-    floats = std::make_unique<gl::Framebuffer>(run.width, run.height);
-  else
-    bytes = std::make_unique<gl::Framebuffer8>(run.width, run.height);
-  auto bind = [&] { floats ? floats->bind() : bytes->bind(); };
-  bind();
+  gl::Framebuffer fb(run.width, run.height, run.area);
   if (run.start) run.start();
   for (int i = 0; i < run.frames; ++i) {
-    bind();
+    fb.bind();
     if (!run.frame(i)) break;
   }
   glFinish();
-  writePng(floats ? to8bit(floats->read()) : bytes->read(), run.snapshot);
+  writePng(run.area == gl::ColorFormat::Float ? to8bit(fb.read()) : fb.read8(), run.snapshot);
   if (run.finish) run.finish();
 }
 

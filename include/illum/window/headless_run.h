@@ -7,6 +7,7 @@
 #include <string>
 
 #include "illum/gl/context.h"
+#include "illum/gl/framebuffer.h"
 
 namespace illum::window {
 
@@ -18,16 +19,12 @@ constexpr int kMaxHeadlessFrames = 1000000;
 /// InputError `NAME must be an integer from MIN to 1000000, got "VALUE"` otherwise.
 int headlessFrames(const char* name, int min, int fallback);
 
-/// How the drawing area keeps its colour.
-enum class DrawingArea {
-  Float,  ///< gl::Framebuffer, floats: the renderer's (illum::Program)
-  Rgba8,  ///< gl::Framebuffer8, 8 bits: as a window holds legacy OpenGL 1.x drawing (libg3x)
-};
-
 /// One headless run.
 struct HeadlessRun {
   gl::Profile profile = gl::Profile::Core;
-  DrawingArea area = DrawingArea::Float;
+  /// The drawing area: floats for the renderer (illum::Program), bytes for legacy drawing
+  /// (libg3x), as its window would keep it.
+  gl::ColorFormat area = gl::ColorFormat::Float;
   int width = 0, height = 0;       ///< the drawing area, in pixels (positive)
   int frames = 1;                  ///< how many times frame() is called (at most)
   std::string snapshot;            ///< the PNG written at the end
