@@ -28,7 +28,7 @@ endif()
 option(ILLUM_WITH_TBB "Parallel loops of the core on TBB (a plain loop without)" ON)
 option(ILLUM_WITH_IO "The io layer: mesh files (assimp), images, PNG" ON)
 option(ILLUM_WITH_EMBREE "The CPU renderer (Embree 3, TBB); needs io" ON)
-option(ILLUM_WITH_GL "The OpenGL renderer (libepoxy, EGL)" ON)
+option(ILLUM_WITH_GL "The OpenGL renderer (libepoxy, EGL; WebGL2 under emscripten)" ON)
 option(ILLUM_WITH_GLFW "Windows, the viewer and libg3x (GLFW, Dear ImGui); needs gl and io" ON)
 option(ILLUM_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(ILLUM_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
@@ -64,9 +64,10 @@ function(illum_program target)
 endfunction()
 
 if(EMSCRIPTEN)
-  # WebAssembly (the portable core only): Debian's GLM headers live in /usr/include, which must
-  # not be on emscripten's include path (the host's C library headers would win there), so the
-  # core sees an include folder holding only a link to GLM.
+  # WebAssembly (the portable core, and the gl layer on WebGL2: docs/web.md): Debian's GLM
+  # headers live in /usr/include, which must not be on emscripten's include path (the host's C
+  # library headers would win there), so the core sees an include folder holding only a link
+  # to GLM.
   set(ILLUM_GLM_DIR "/usr/include/glm" CACHE PATH "GLM's headers, for WebAssembly builds")
   file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/glm-include)
   file(CREATE_LINK ${ILLUM_GLM_DIR} ${PROJECT_BINARY_DIR}/glm-include/glm SYMBOLIC)
@@ -76,10 +77,10 @@ else()
   find_package(glm REQUIRED)
 endif()
 find_package(Threads REQUIRED)
-if(ILLUM_WITH_TBB OR ILLUM_WITH_EMBREE OR ILLUM_WITH_GL)
+if(ILLUM_WITH_TBB OR ILLUM_WITH_EMBREE OR (ILLUM_WITH_GL AND NOT EMSCRIPTEN))
   find_package(TBB REQUIRED)
 endif()
-if(ILLUM_WITH_IO OR ILLUM_WITH_GL OR ILLUM_WITH_GLFW)
+if(ILLUM_WITH_IO OR (ILLUM_WITH_GL AND NOT EMSCRIPTEN) OR ILLUM_WITH_GLFW)
   find_package(PkgConfig REQUIRED)
 endif()
 # Each layer's libraries, found here so that every folder sees their targets.
@@ -91,7 +92,7 @@ endif()
 if(ILLUM_WITH_EMBREE)
   find_package(embree 3 REQUIRED)
 endif()
-if(ILLUM_WITH_GL)
+if(ILLUM_WITH_GL AND NOT EMSCRIPTEN)  # WebGL2 needs no loader (src/gl/CMakeLists.txt)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 endif()
 if(ILLUM_WITH_GLFW)

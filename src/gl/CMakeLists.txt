@@ -14,19 +14,29 @@ add_custom_command(
           -DINPUTS=${glsl_arg} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${glsl_sources} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding the GLSL sources" VERBATIM)
-add_library(illum_gl STATIC
-  context_egl.cpp     # headless OpenGL through EGL (surfaceless Mesa or a GPU)
+# In a WebAssembly build (EMSCRIPTEN, docs/web.md) the same renderer draws with WebGL2
+# (OpenGL ES 3.0 headers, GLSL ES 3.00): no EGL contexts, no headless pictures, no TBB.
+set(gl_sources
   frame_memory.cpp    # the allocator setting for big frames (the applications' choice)
   framebuffer.cpp     # offscreen framebuffers, read back or copied into a window
   gpu_mesh.cpp        # meshes in GPU buffers, drawn whole or CPU-culled range by range
-  headless.cpp        # HeadlessRenderer (a context and a renderer as one object), renderGl
   mesh_topology.cpp   # whether a mesh bounds a solid (exact back-face culling)
   programs.cpp        # the lit programs of each model and their uniform locations
   renderer.cpp        # the renderer: scenes, frames, draws, overlays
   screen_culling.cpp  # the CPU-side culling of meshes larger than the picture
-  shader.cpp          # shader programs assembled around illumination.glsl
-  ${embedded})
+  shader.cpp)         # shader programs assembled around illumination.glsl
+if(NOT EMSCRIPTEN)
+  list(APPEND gl_sources
+    context_egl.cpp   # headless OpenGL through EGL (surfaceless Mesa or a GPU)
+    headless.cpp)     # HeadlessRenderer (a context and a renderer as one object), renderGl
+endif()
+add_library(illum_gl STATIC ${gl_sources} ${embedded})
 add_library(illum::gl ALIAS illum_gl)
 illum_defaults(illum_gl)
 target_include_directories(illum_gl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(illum_gl PUBLIC illum::core PkgConfig::EPOXY PRIVATE TBB::tbb)
+if(EMSCRIPTEN)
+  target_link_libraries(illum_gl PUBLIC illum::core)
+  target_link_options(illum_gl PUBLIC -sUSE_WEBGL2=1 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2)
+else()
+  target_link_libraries(illum_gl PUBLIC illum::core PkgConfig::EPOXY PRIVATE TBB::tbb)
+endif()

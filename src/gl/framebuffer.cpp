@@ -1,9 +1,10 @@
 // Offscreen framebuffers (illum/gl/framebuffer.h): colour (floats or bytes) and depth
-// renderbuffers, and their readback.
+// renderbuffers, and their readback. In WebGL2 a float colour buffer, and reading it back as
+// floats, need the EXT_color_buffer_float extension, which the web front end enables.
 
 #include "illum/gl/framebuffer.h"
 
-#include <epoxy/gl.h>
+#include "illum/gl/gl_api.h"
 
 #include <cstdint>
 #include <cstring>
@@ -67,7 +68,15 @@ Image8 readPixels8(int width, int height) {
   const std::size_t row = static_cast<std::size_t>(width) * 3;
   std::vector<std::uint8_t> rgb(row * height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+#if defined(__EMSCRIPTEN__)
+  // OpenGL ES 3.0 reads 8-bit colour as RGBA only: read that and drop the alpha.
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  for (std::size_t i = 0; i < static_cast<std::size_t>(width) * height; ++i)
+    for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = rgba[i * 4 + c];
+#else
   glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+#endif
   img.rgb.resize(rgb.size());
   for (int y = 0; y < height; ++y)  // OpenGL's first row is the bottom one
     std::memcpy(&img.rgb[y * row], &rgb[(height - 1 - y) * row], row);

@@ -1,13 +1,12 @@
 // GpuMesh (gpu_mesh.h): the upload, and the culled draw that overlaps culling the next range
-// of triangles (a TBB task) with drawing the last one.
+// of triangles (a TBB task; in turn on the web, gl/tasks.h) with drawing the last one.
 
 #include "gl/gpu_mesh.h"
-
-#include <tbb/task_group.h>
 
 #include <algorithm>
 
 #include "gl/mesh_topology.h"
+#include "gl/tasks.h"
 
 namespace illum::gl {
 namespace {
@@ -104,7 +103,7 @@ std::size_t GpuMesh::drawKept(const ScreenCullOptions& o) {
                                  kept.data() + r * kCullRange);
   };
   glBindVertexArray(keptVao);
-  tbb::task_group next;
+  tasks::TaskGroup next;
   cull(0);
   std::size_t total = 0;
   for (std::size_t r = 0; r < rangeKept.size(); ++r) {

@@ -2,7 +2,7 @@
 // A mesh in GPU buffers, as the OpenGL renderer draws it: whole, or (CPU culling,
 // screen_culling.h) only the triangles that can give a pixel this frame.
 
-#include <epoxy/gl.h>
+#include "illum/gl/gl_api.h"
 
 #include <cstddef>
 #include <glm/vec3.hpp>
@@ -35,7 +35,8 @@ struct GpuMesh {
   void release();
   /// Draws the triangles that can give a pixel under `o` (culled on the CPU); returns how
   /// many were handed to GL. The triangles go range by range: while GL (a software
-  /// rasteriser's geometry stage, on this thread) draws one range, a TBB task culls the next.
+  /// rasteriser's geometry stage, on this thread) draws one range, a TBB task culls the next
+  /// (in turn on the web: gl/tasks.h).
   std::size_t drawKept(const ScreenCullOptions& o);
   /// Draws every triangle with the bound program.
   void draw() const;

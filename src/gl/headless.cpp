@@ -3,7 +3,7 @@
 
 #include "illum/gl/headless.h"
 
-#include <epoxy/gl.h>
+#include "illum/gl/gl_api.h"
 
 #include <string>
 

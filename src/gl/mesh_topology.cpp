@@ -9,9 +9,6 @@
 
 #include "gl/mesh_topology.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -20,10 +17,12 @@
 #include <unordered_map>
 #include <vector>
 
+#include "gl/tasks.h"
+
 namespace illum {
 namespace {
 
-using Range = tbb::blocked_range<std::size_t>;
+using Range = tasks::Range;
 
 // Chebyshev distance within eps.
 bool coincident(const glm::vec3& a, const glm::vec3& b, float eps) {
@@ -37,7 +36,7 @@ bool coincident(const glm::vec3& a, const glm::vec3& b, float eps) {
 class Parts {
  public:
   explicit Parts(std::size_t n) : parent_(new std::atomic<std::uint32_t>[n]) {
-    tbb::parallel_for(Range(0, n), [&](const Range& r) {
+    tasks::forRanges(0, n, 1, [&](const Range& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
         parent_[i].store(static_cast<std::uint32_t>(i), std::memory_order_relaxed);
     });
@@ -118,7 +117,7 @@ bool boundsSolid(const Mesh& m) {
   // Triangles with two coincident corners add nothing and are left out.
   std::vector<char> keep(nt, 0);
   std::atomic<bool> broken{false};
-  tbb::parallel_for(Range(0, nt), [&](const Range& r) {
+  tasks::forRanges(0, nt, 1, [&](const Range& r) {
     for (std::size_t t = r.begin(); t != r.end(); ++t) {
       const glm::uvec3 v = m.triangles[t];
       if (v.x >= nv || v.y >= nv || v.z >= nv) {
@@ -136,7 +135,7 @@ bool boundsSolid(const Mesh& m) {
   // not matter).
   const std::unique_ptr<std::atomic<std::uint32_t>[]> start(new std::atomic<std::uint32_t>[nv + 1]);
   for (std::size_t v = 0; v <= nv; ++v) start[v].store(0, std::memory_order_relaxed);
-  tbb::parallel_for(Range(0, nt), [&](const Range& r) {
+  tasks::forRanges(0, nt, 1, [&](const Range& r) {
     for (std::size_t t = r.begin(); t != r.end(); ++t)
       if (keep[t])
         for (int k = 0; k < 3; ++k)
@@ -146,7 +145,7 @@ bool boundsSolid(const Mesh& m) {
   for (std::size_t v = 0; v <= nv; ++v)
     start[v].store(sum += start[v].load(std::memory_order_relaxed), std::memory_order_relaxed);
   const std::unique_ptr<std::uint32_t[]> around(new std::uint32_t[sum]);
-  tbb::parallel_for(Range(0, nt), [&](const Range& r) {
+  tasks::forRanges(0, nt, 1, [&](const Range& r) {
     for (std::size_t t = r.begin(); t != r.end(); ++t)
       if (keep[t])
         for (int k = 0; k < 3; ++k)
@@ -158,8 +157,8 @@ bool boundsSolid(const Mesh& m) {
   // in its own direction, or by a third triangle, it is not a solid's (inconsistent
   // winding, or non-manifold). Unmet edges are seams, paired below by position.
   Parts parts(nt);
-  tbb::enumerable_thread_specific<std::vector<HalfEdge>> seams;
-  tbb::parallel_for(Range(0, nt), [&](const Range& r) {
+  tasks::PerThread<std::vector<HalfEdge>> seams;
+  tasks::forRanges(0, nt, 1, [&](const Range& r) {
     std::vector<HalfEdge>& open = seams.local();
     for (std::size_t t = r.begin(); t != r.end() && !broken.load(std::memory_order_relaxed); ++t) {
       if (!keep[t]) continue;
@@ -199,8 +198,8 @@ bool boundsSolid(const Mesh& m) {
   // signed tetrahedra from a centre point).
   const glm::dvec3 centre = 0.5 * (glm::dvec3(lo) + glm::dvec3(hi));
   using Volumes = std::unordered_map<std::uint32_t, double>;  // by part (usually one)
-  tbb::enumerable_thread_specific<Volumes> partial;
-  tbb::parallel_for(Range(0, nt), [&](const Range& r) {
+  tasks::PerThread<Volumes> partial;
+  tasks::forRanges(0, nt, 1, [&](const Range& r) {
     Volumes& vol = partial.local();
     for (std::size_t t = r.begin(); t != r.end(); ++t) {
       if (!keep[t]) continue;

@@ -2,7 +2,7 @@
 // The OpenGL renderer's lit programs: per model, a mesh program per pixel, one per vertex and
 // the sphere impostor's, each with its uniform locations looked up once.
 
-#include <epoxy/gl.h>
+#include "illum/gl/gl_api.h"
 
 #include "illum/model.h"
 

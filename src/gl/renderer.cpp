@@ -7,7 +7,7 @@
 
 #include "illum/gl/renderer.h"
 
-#include <epoxy/gl.h>
+#include "illum/gl/gl_api.h"
 
 #include <algorithm>
 #include <array>
@@ -35,6 +35,22 @@ Shading parseShading(const std::string& name) {
 }
 
 namespace {
+
+#if defined(__EMSCRIPTEN__)
+// OpenGL ES 3.0 (WebGL2) lacks depth clamping, polygon modes (wireframe is drawn filled)
+// and GL_PROGRAM_POINT_SIZE (always on there); its glClearDepth takes a float.
+void depthClamp(bool) {}
+void polygonLines(bool) {}
+void programPointSize(bool) {}
+void clearDepth(float d) { glClearDepthf(d); }
+#else
+void depthClamp(bool on) { on ? glEnable(GL_DEPTH_CLAMP) : glDisable(GL_DEPTH_CLAMP); }
+void polygonLines(bool on) { glPolygonMode(GL_FRONT_AND_BACK, on ? GL_LINE : GL_FILL); }
+void programPointSize(bool on) {
+  on ? glEnable(GL_PROGRAM_POINT_SIZE) : glDisable(GL_PROGRAM_POINT_SIZE);
+}
+void clearDepth(float d) { glClearDepth(d); }
+#endif
 
 constexpr int kMaxLights = glsl::ILLUM_MAX_LIGHTS;  // the shaders' light arrays (illumination.glsl)
 constexpr std::size_t kCpuCullMinTriangles = 20000;  // CpuCulling::Auto's threshold
@@ -134,10 +150,12 @@ struct Renderer::Impl {
       glEnable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
       // The proxy's back faces may lie beyond the far plane where the sphere does not: the
-      // fragment shader clips by the true depth, so GL must not clip the proxy.
-      glEnable(GL_DEPTH_CLAMP);
+      // fragment shader clips by the true depth, so GL must not clip the proxy. (WebGL2
+      // has no depth clamp: there a sphere reaching past the far plane loses what lies
+      // beyond; docs/web.md.)
+      depthClamp(true);
     } else {
-      glDisable(GL_DEPTH_CLAMP);
+      depthClamp(false);
       glDisable(GL_CULL_FACE);
       glCullFace(GL_BACK);
       glFrontFace(GL_CCW);
@@ -312,12 +330,12 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   r.multisampled = sampleBuffers > 0;  // CPU culling assumes pixel-centre sampling
   glViewport(0, 0, o.width, o.height);
   glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
-  glClearDepth(1.0);
+  clearDepth(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
-  glPolygonMode(GL_FRONT_AND_BACK, o.wireframe ? GL_LINE : GL_FILL);
+  polygonLines(o.wireframe);
   r.model = o.model.value_or(frame.model);
   ModelPrograms& progs = r.current();
   r.setFrameUniforms(progs.sphere, frame, o, r.clipFromWorld);
@@ -325,7 +343,7 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   r.setFrameUniforms(progs.meshPixel, frame, o, r.clipFromWorld);  // leaves it bound
   r.bound = &progs.meshPixel;
   glDisable(GL_CULL_FACE);  // two-sided meshes: the side facing the viewer is lit (model.md §7)
-  glDisable(GL_DEPTH_CLAMP);
+  depthClamp(false);
 }
 
 void Renderer::drawMesh(MeshHandle h, const Material& m, const glm::mat4& worldFromObject) {
@@ -376,7 +394,7 @@ void Renderer::drawSphere(const Material& m, const glm::mat4& worldFromObject) {
 void Renderer::endFrame() {
   Impl& r = *impl_;
   r.use(r.mesh());
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  polygonLines(false);
   glBindVertexArray(0);
 }
 
@@ -420,11 +438,11 @@ void Renderer::drawOverlay(const Scene& scene, const Overlay& ov, const DrawOpti
     glDisable(GL_DEPTH_TEST);
   else
     glEnable(GL_DEPTH_TEST), glDepthFunc(GL_LEQUAL);
-  glEnable(GL_PROGRAM_POINT_SIZE);
+  programPointSize(true);
   glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(ov.lines.size()));
   glDrawArrays(GL_POINTS, static_cast<GLint>(ov.lines.size()),
                static_cast<GLsizei>(ov.points.size()));
-  glDisable(GL_PROGRAM_POINT_SIZE);
+  programPointSize(false);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glBindVertexArray(0);

@@ -11,19 +11,18 @@
 
 #include "gl/screen_culling.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <glm/vec4.hpp>
 
+#include "gl/tasks.h"
+
 namespace illum {
 namespace {
 
-using Range = tbb::blocked_range<std::size_t>;
+using Range = tasks::Range;
 
 // Bound on how far our clip coordinates and the shader's can differ, relative to the
 // magnitudes summed into them: 16 units in the last place of float (the shader rounds in two
@@ -139,7 +138,7 @@ void classifyVertices(const std::vector<glm::vec3>& positions, const ScreenCullO
   if (scratch.vertices.size() != positions.size()) scratch.vertices.resize(positions.size());
   end = std::min(end, positions.size());
   if (begin >= end) return;
-  tbb::parallel_for(Range(begin, end, 4096), [&](const Range& r) {
+  tasks::forRanges(begin, end, 4096, [&](const Range& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const glm::vec4 p(positions[i], 1.0f);
       const glm::vec4 m = absA * glm::vec4(glm::abs(positions[i]), 1.0f);
@@ -164,7 +163,7 @@ std::size_t keepTriangles(const std::vector<glm::uvec3>& triangles, std::size_t 
   std::array<std::size_t, kMaxChunks> chunkKept{};
   const std::size_t nv = scratch.vertices.size();
   const ScreenCullScratch::Vertex* v = scratch.vertices.data();
-  tbb::parallel_for(Range(0, chunks, 1), [&](const Range& r) {
+  tasks::forRanges(0, chunks, 1, [&](const Range& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       glm::uvec3* out = kept + k * kChunk;
       std::size_t count = 0;

@@ -7,10 +7,23 @@
 #include "illum/gl/context.h"
 
 namespace illum::gl {
+namespace {
+
+#if defined(__EMSCRIPTEN__)
+// WebGL2 compiles GLSL ES 3.00, which needs default precisions in the fragment stage; the
+// shaders are otherwise the same text (docs/web.md).
+constexpr const char* kVersion = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+#else
+constexpr const char* kVersion = "#version 330 core\n";
+#endif
+
+}  // namespace
+
 const char* illuminationGlsl() { return embedded::illumination; }
 
 std::string assembleStage(const char* body, bool withLighting, const char* defines) {
-  std::string s = "#version 330 core\n#define ILLUM_FN\n";
+  std::string s = kVersion;
+  s += "#define ILLUM_FN\n";
   s += defines;
   // #line resets keep driver messages pointing into the right file (source string numbers:
   // 1 = illumination.glsl, 2 = lighting.glsl, 3 = the stage).

@@ -1,8 +1,9 @@
 #pragma once
-// Shader programs assembled from strings: `#version 330 core`, a prelude, the shared
+// Shader programs assembled from strings: `#version 330 core` (`#version 300 es` and precision
+// lines in a WebAssembly build, for WebGL2), a prelude, the shared
 // formulas (illumination.glsl), the GLSL lighting loop, then the stage's own code.
 
-#include <epoxy/gl.h>
+#include "illum/gl/gl_api.h"
 
 #include <string>
 
