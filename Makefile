@@ -1,7 +1,7 @@
 # illum: set-up, build, demo and tests in two commands on a fresh Debian 12 machine.
 #   make demo   installs what is missing, builds, renders the shine figure
 #   make test   installs what is missing, builds, runs every test (ctest)
-# Other targets: build, deps, asan (AddressSanitizer + UBSan build of the tests), fuzz (the
+# Other targets: build, deps, web (the web page in build-web/site/, docs/web.md), asan (AddressSanitizer + UBSan build of the tests), fuzz (the
 # libFuzzer harnesses, FUZZ_SECONDS each), bench, install (PREFIX=/usr/local), format (every
 # C/C++ source through .clang-format; make test checks it), clean.
 
@@ -15,9 +15,9 @@ PACKAGES = cmake make g++ pkg-config python3 \
   libepoxy-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri \
   libglfw3-dev libimgui-dev \
   xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine \
-  libglut-dev imagemagick time clang-format emscripten nodejs
+  libglut-dev imagemagick time clang-format emscripten nodejs chromium
 
-.PHONY: all deps build demo test asan bench install clean format
+.PHONY: all deps build demo test asan bench install clean format web
 
 all: build
 
@@ -47,6 +47,14 @@ demo: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The web page (docs/web.md): the core and the OpenGL renderer compiled to WebAssembly by
+# Debian's emscripten (NODE_PATH: its JavaScript modules), and the static site in
+# build-web/site/. The ctest web.page_draws_same_pixels compares it in chromium.
+web: deps
+	@NODE_PATH=/usr/share/nodejs emcmake cmake -S web -B build-web -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@NODE_PATH=/usr/share/nodejs cmake --build build-web -j $(JOBS)
+	@echo "web: the site is in build-web/site/ (python3 -m http.server -b 127.0.0.1 -d build-web/site)"
+
 # The tests under AddressSanitizer + UndefinedBehaviorSanitizer, in build-asan/.
 asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DILLUM_SANITIZE=ON -DILLUM_BUILD_BENCH=OFF >/dev/null
@@ -67,7 +75,7 @@ format: deps
 	@bash tests/tools/check_format.sh . --fix
 
 clean:
-	rm -rf $(BUILD) build-asan build-fuzz out
+	rm -rf $(BUILD) build-asan build-fuzz build-web build-w out
 
 # --- fuzzing (tests/fuzz/README.md) ---------------------------------------------------------
 # make fuzz: libFuzzer harnesses built by clang-14 with ASan + UBSan in build-fuzz/, each run

@@ -1,0 +1,38 @@
+# The web page (docs/web.md): illum's portable core and its OpenGL renderer on WebGL2, compiled
+# to WebAssembly with emscripten, and the static site around them. Configure with emcmake
+# (`make web` does: build-web/site/ is the site).
+cmake_minimum_required(VERSION 3.20)
+project(illum_web LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT EMSCRIPTEN)
+  message(FATAL_ERROR "web/ builds with emscripten: emcmake cmake -S web -B build-web")
+endif()
+# The portable core and the gl layer only (no io, CPU renderer, windows: docs/web.md).
+set(ILLUM_WITH_TBB OFF CACHE BOOL "")
+set(ILLUM_WITH_IO OFF CACHE BOOL "")
+set(ILLUM_WITH_EMBREE OFF CACHE BOOL "")
+set(ILLUM_WITH_GL ON CACHE BOOL "")
+set(ILLUM_WITH_GLFW OFF CACHE BOOL "")
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. illum)
+
+set(site ${PROJECT_BINARY_DIR}/site)
+add_executable(illum_web
+  src/page.cpp)  # the page's entry points: start, load a scene, draw a frame
+target_link_libraries(illum_web PRIVATE illum::gl)
+target_compile_options(illum_web PRIVATE -Wall -Wextra)
+target_link_options(illum_web PRIVATE
+  -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=0
+  "-sEXPORTED_FUNCTIONS=_illum_start,_illum_load,_illum_draw,_illum_error,_malloc,_free"
+  "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap")
+set_target_properties(illum_web PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${site})
+
+# The static files and the example scenes, copied at each build.
+add_custom_target(illum_site ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${site}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/site/index.html
+          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.js ${site}
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/../scenes ${site}/scenes
+  COMMENT "Copying the site's pages and the example scenes" VERBATIM)
+add_dependencies(illum_site illum_web)
