@@ -1,6 +1,6 @@
 # The tests, beside the layer each one tests (tests/core, tests/io, tests/cpu, tests/gl,
-# tests/g3x; tests/cli for the `illum` command; tests/portable for the core alone), each
-# registered here by name:
+# tests/g3x; tests/cli for the `illum` command; tests/portable for the core alone; tests/web
+# for the web page), each registered here by name:
 #   illum_tests     GoogleTest, no OpenGL context (core, io, cpu, and gl's CPU-side parts)
 #   illum_gl_tests  GoogleTest, with an OpenGL context (headless through EGL)
 #   illum_window_tests  GoogleTest, the window layer without a display (key table, docs)
@@ -106,6 +106,14 @@ add_test(NAME portable.core_builds_for_wasm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/portable/build_core_wasm.sh
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-tmp/portable-wasm)
 set_tests_properties(portable.core_builds_for_wasm PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# The web page (build-web/site, `make web`; docs/web.md) in headless chromium draws the scenes as
+# the CPU and GL renderers do; skipped without emscripten, chromium or the web build.
+add_test(NAME web.page_draws_same_pixels
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/web_pixels.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-tmp/web scenes/sphere.json
+                 scenes/two-lights.json scenes/primitives.json scenes/overlays.json)
+set_tests_properties(web.page_draws_same_pixels PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # Every C/C++ source formatted by .clang-format (make format fixes it).
 add_test(NAME format.clang_format
