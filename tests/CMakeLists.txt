@@ -112,7 +112,8 @@ set_tests_properties(portable.core_builds_for_wasm PROPERTIES TIMEOUT 900 SKIP_R
 add_test(NAME web.page_draws_same_pixels
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/web_pixels.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-tmp/web scenes/sphere.json
-                 scenes/two-lights.json scenes/primitives.json scenes/overlays.json)
+                 scenes/two-lights.json scenes/primitives.json scenes/overlays.json
+                 scenes/decompose.json)
 set_tests_properties(web.page_draws_same_pixels PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # Every C/C++ source formatted by .clang-format (make format fixes it).
