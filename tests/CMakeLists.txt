@@ -73,7 +73,7 @@ function(illum_cli_test name kind)
 endfunction()
 illum_cli_test(commands nogl)
 illum_cli_test(interrupt nogl)
-illum_cli_test(progress nogl)
+illum_cli_test(progress nogl 900)  # two soft-shadow renders: slow under the sanitizers
 illum_cli_test(scene_errors nogl)
 illum_cli_test(examples gl)
 illum_cli_test(g3x gl)
