@@ -9,7 +9,7 @@ command -v emcmake >/dev/null && command -v node >/dev/null ||
   { echo "SKIP: emscripten or node not installed (make deps installs them)"; exit 77; }
 rm -rf "$out"; mkdir -p "$out"
 # Debian's emscripten 3.1.6 finds its JavaScript modules (acorn) through NODE_PATH, and its
-# output must run without node's experimental fetch (../shared/WEB.md of the project's notes).
+# output must run without node's experimental fetch (node 20's fetch cannot load its .wasm).
 export NODE_PATH=/usr/share/nodejs
 emcmake cmake --no-warn-unused-cli -S "$src/tests/portable" -B "$out" -DILLUM_SOURCE_DIR="$src" \
   -DCMAKE_BUILD_TYPE=Release >"$out/configure.log" 2>&1 || { cat "$out/configure.log"; exit 1; }
