@@ -1,5 +1,5 @@
-"""A tiny PNG reader (8-bit RGB, any filter) for the shell tests: read(path) -> (w, h, rows),
-each row a bytearray of R,G,B values. No third-party modules."""
+"""A tiny PNG reader (8-bit RGB or RGBA, any filter) for the shell tests: read(path) -> (w, h,
+rows), each row a bytearray of R,G,B values (alpha dropped). No third-party modules."""
 import struct
 import zlib
 
@@ -8,25 +8,26 @@ def read(path):
     d = open(path, 'rb').read()
     if d[:8] != b'\x89PNG\r\n\x1a\n':
         raise ValueError(path + ': not a PNG')
-    pos, w, h, idat = 8, 0, 0, b''
+    pos, w, h, idat, ch = 8, 0, 0, b'', 3
     while pos < len(d):
         n, = struct.unpack('>I', d[pos:pos + 4])
         kind, body = d[pos + 4:pos + 8], d[pos + 8:pos + 8 + n]
         if kind == b'IHDR':
             w, h = struct.unpack('>II', body[:8])
-            if body[8] != 8 or body[9] != 2:
-                raise ValueError(path + ': not 8-bit RGB')
+            if body[8] != 8 or body[9] not in (2, 6) or body[12] != 0:
+                raise ValueError(path + ': not 8-bit RGB or RGBA, non-interlaced')
+            ch = 3 if body[9] == 2 else 4
         elif kind == b'IDAT':
             idat += body
         pos += 12 + n
-    raw, rows, prev, i = zlib.decompress(idat), [], bytearray(w * 3), 0
+    raw, rows, prev, i = zlib.decompress(idat), [], bytearray(w * ch), 0
     for _ in range(h):
-        f, line = raw[i], bytearray(raw[i + 1:i + 1 + w * 3])
-        i += 1 + w * 3
-        for x in range(w * 3):
-            a = line[x - 3] if x >= 3 else 0
+        f, line = raw[i], bytearray(raw[i + 1:i + 1 + w * ch])
+        i += 1 + w * ch
+        for x in range(w * ch):
+            a = line[x - ch] if x >= ch else 0
             b = prev[x]
-            c = prev[x - 3] if x >= 3 else 0
+            c = prev[x - ch] if x >= ch else 0
             if f == 1:
                 line[x] = (line[x] + a) & 255
             elif f == 2:
@@ -37,7 +38,7 @@ def read(path):
                 p = a + b - c
                 pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
                 line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(line)
+        rows.append(line if ch == 3 else bytearray(v for k, v in enumerate(line) if k % 4 < 3))
         prev = line
     return w, h, rows
 
