@@ -114,6 +114,8 @@ add_test(NAME web.page_draws_same_pixels
                  ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-tmp/web scenes/sphere.json
                  scenes/two-lights.json scenes/primitives.json scenes/overlays.json
                  scenes/decompose.json)
+# It runs `illum render --renderer gl` (a GL context: ILLUM_GL_TEST_PROPERTIES).
+set_tests_properties(web.page_draws_same_pixels PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
 set_tests_properties(web.page_draws_same_pixels PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # Every C/C++ source formatted by .clang-format (make format fixes it).
