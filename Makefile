@@ -1,9 +1,10 @@
 # illum: set-up, build, demo and tests in two commands on a fresh Debian 12 machine.
 #   make demo   installs what is missing, builds, renders the shine figure
 #   make test   installs what is missing, builds, runs every test (ctest)
-# Other targets: build, deps, web (the web page in build-web/site/, docs/web.md), asan (AddressSanitizer + UBSan build of the tests), fuzz (the
-# libFuzzer harnesses, FUZZ_SECONDS each), bench, install (PREFIX=/usr/local), format (every
-# C/C++ source through .clang-format; make test checks it), clean.
+# Other targets: build, deps, web (the web page in build-web/site/, docs/web.md), asan
+# (AddressSanitizer + UBSan build of the tests), fuzz (the libFuzzer harnesses, FUZZ_SECONDS
+# each), bench, install (PREFIX=/usr/local), format (every C/C++ source through .clang-format;
+# make test checks it), clean.
 
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
