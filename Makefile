@@ -1,6 +1,6 @@
 # illum: set-up, build, demo and tests in two commands on a fresh Debian 12 machine.
 #   make demo   installs what is missing, builds, renders the shine figure
-#   make test   installs what is missing, builds, runs every test (ctest)
+#   make test   installs what is missing, builds (the web page too), runs every test (ctest)
 # Other targets: build, deps, web (the web page in build-web/site/, docs/web.md), asan
 # (AddressSanitizer + UBSan build of the tests), fuzz (the libFuzzer harnesses, FUZZ_SECONDS
 # each), bench, install (PREFIX=/usr/local), format (every C/C++ source through .clang-format;
@@ -45,7 +45,7 @@ demo: build
 	@./$(BUILD)/illum figure shine -o out/shine.png
 	@echo "demo: the shine figure is at out/shine.png"
 
-test: build
+test: build web
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # The web page (docs/web.md): the core and the OpenGL renderer compiled to WebAssembly by
