@@ -21,7 +21,10 @@ w=160 h=120
 
 # A free loopback port, and a server for the site that stops with this script.
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
-python3 -m http.server "$port" --bind 127.0.0.1 --directory "$site" >"$out/server.log" 2>&1 &
+# The site is served from a copy, beside a bad scene of the test's own.
+cp -r "$site" "$out/site"
+printf '{\n  "lights": [{"position": [1, 2, "three"]}]\n}\n' >"$out/site/scenes/bad-scene.json"
+python3 -m http.server "$port" --bind 127.0.0.1 --directory "$out/site" >"$out/server.log" 2>&1 &
 server=$!
 trap 'kill $server 2>/dev/null || true' EXIT
 for _ in $(seq 50); do
@@ -68,4 +71,28 @@ check blinn "${scenes[0]}" "&model=blinn-phong&components=diffuse,specular" 0.99
 # Per-vertex shading against the desktop GL renderer's (Gouraud differs from the CPU picture:
 # only reported there).
 check vertex "${scenes[0]}" "&shading=per-vertex" - --shading per-vertex
+
+# expect_error NAME QUERY MESSAGE: the page refuses with MESSAGE as its status (window.illumError).
+expect_error() {
+  local n=$1 query=$2 message=$3
+  timeout 120 "$chromium" --headless=new --no-sandbox --use-gl=angle --use-angle=swiftshader \
+    --enable-unsafe-swiftshader --virtual-time-budget=20000 --dump-dom \
+    "http://127.0.0.1:$port/index.html?$query" >"$out/$n.html" 2>"$out/$n.chromium.log" || true
+  local got
+  got=$(grep -o '<p id="illum-status" class="error">[^<]*' "$out/$n.html" | sed 's/.*>//' || true)
+  if [ "$got" = "$message" ]; then
+    echo "ok $n: $got"
+  else
+    echo "FAIL $n: the page said \"$got\", expected \"$message\""
+    status=1
+  fi
+}
+# A bad scene: the command line's located message, word for word.
+cli=$(cd "$out/site" && "$build/illum" render -q scenes/bad-scene.json -o "$out/bad.png" 2>&1 || true)
+[ ! -e "$out/bad.png" ] || { echo "FAIL: illum render wrote a picture of a bad scene"; status=1; }
+expect_error bad_scene "scene=scenes/bad-scene.json&width=$w&height=$h" "${cli#illum: }"
+expect_error bad_width "scene=scenes/sphere.json&width=12x&height=$h" \
+  'width must be a whole number from 1 to 16384, got "12x"'
+expect_error huge_height "scene=scenes/sphere.json&width=$w&height=99999" \
+  'height must be a whole number from 1 to 16384, got "99999"'
 exit $status

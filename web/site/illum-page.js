@@ -5,10 +5,17 @@
 (function () {
   const params = new URLSearchParams(window.location.search);
   const sceneUrl = params.get('scene') || 'scenes/sphere.json';
-  const width = parseInt(params.get('width') || '800', 10);
-  const height = parseInt(params.get('height') || '600', 10);
   const canvas = document.getElementById('illum-canvas');
   const status = document.getElementById('illum-status');
+  // width and height as `illum view` takes them: whole numbers from 1 to 16384.
+  const size = (key, fallback) => {
+    const text = params.get(key) || String(fallback);
+    const n = /^[0-9]{1,5}$/.test(text) ? Number(text) : NaN;
+    return n >= 1 && n <= 16384 ? n : { bad: key + ' must be a whole number from 1 to 16384, got "' + text + '"' };
+  };
+  const w = size('width', 800), h = size('height', 600);
+  const bad = typeof w === 'object' ? w.bad : typeof h === 'object' ? h.bad : null;
+  const width = bad ? 1 : w, height = bad ? 1 : h;
   // W x H canvas pixels shown as W x H CSS pixels (device pixel ratio 1 in the tests).
   canvas.width = width;
   canvas.height = height;
@@ -30,6 +37,7 @@
   }
 
   async function run() {
+    if (bad) return fail(bad);
     const call = (name, types, args) => Module.ccall(name, 'number', types, args);
     const error = () => Module.ccall('illum_error', 'string', [], []);
     if (call('illum_start', ['number', 'number'], [width, height]) !== 0) return fail(error());
