@@ -17,6 +17,8 @@ PACKAGES = cmake make g++ pkg-config python3 \
   libglfw3-dev libimgui-dev \
   xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine \
   libglut-dev imagemagick time clang-format emscripten nodejs chromium
+# npm for the web tests' node packages: Debian's nodejs has none (nodesource's brings its own).
+PACKAGES += $(if $(shell command -v npm 2>/dev/null),,npm)
 
 .PHONY: all deps build demo test asan bench install clean format web
 
@@ -45,8 +47,14 @@ demo: build
 	@./$(BUILD)/illum figure shine -o out/shine.png
 	@echo "demo: the shine figure is at out/shine.png"
 
-test: build web
+test: build web web/node_modules
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The web tests' node packages (playwright-core, three), exactly as web/package-lock.json pins
+# them, in web/node_modules; again only when the lock file is newer.
+web/node_modules: web/package-lock.json | deps
+	@npm ci --prefix web --no-audit --no-fund
+	@touch $@
 
 # The web page (docs/web.md): the core and the OpenGL renderer compiled to WebAssembly by
 # Debian's emscripten (NODE_PATH: its JavaScript modules), and the static site in
