@@ -428,12 +428,16 @@ void Renderer::drawOverlay(const Scene& scene, const Overlay& ov, const DrawOpti
     glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_DYNAMIC_DRAW);
     r.overlayCapacity = n;
   }
-  glBufferSubData(GL_ARRAY_BUFFER, 0,
-                  static_cast<GLsizeiptr>(ov.lines.size() * sizeof(OverlayVertex)),
-                  ov.lines.data());
-  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(ov.lines.size() * sizeof(OverlayVertex)),
-                  static_cast<GLsizeiptr>(ov.points.size() * sizeof(OverlayVertex)),
-                  ov.points.data());
+  // Empty parts are skipped: WebGL2 reads a zero length as "all of the source" (the whole
+  // WebAssembly heap under emscripten) and refuses the call.
+  if (!ov.lines.empty())
+    glBufferSubData(GL_ARRAY_BUFFER, 0,
+                    static_cast<GLsizeiptr>(ov.lines.size() * sizeof(OverlayVertex)),
+                    ov.lines.data());
+  if (!ov.points.empty())
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(ov.lines.size() * sizeof(OverlayVertex)),
+                    static_cast<GLsizeiptr>(ov.points.size() * sizeof(OverlayVertex)),
+                    ov.points.data());
   if (ov.onTop)
     glDisable(GL_DEPTH_TEST);
   else

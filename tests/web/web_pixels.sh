@@ -79,7 +79,7 @@ expect_error() {
     --enable-unsafe-swiftshader --virtual-time-budget=20000 --dump-dom \
     "http://127.0.0.1:$port/index.html?$query" >"$out/$n.html" 2>"$out/$n.chromium.log" || true
   local got
-  got=$(grep -o '<p id="illum-status" class="error">[^<]*' "$out/$n.html" | sed 's/.*>//' || true)
+  got=$(grep -o '<p id="illum-status"[^>]*class="error"[^>]*>[^<]*' "$out/$n.html" | sed 's/.*>//' || true)
   if [ "$got" = "$message" ]; then
     echo "ok $n: $got"
   else
