@@ -19,12 +19,21 @@ add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. illum)
 
 set(site ${PROJECT_BINARY_DIR}/site)
 add_executable(illum_web
-  src/page.cpp)  # the page's entry points: start, load a scene, draw a frame
+  src/page.cpp         # the page's entry points: start, load a scene, draw, the controls
+  src/page_state.cpp   # what the page holds: camera coordinates, probe, the state as JSON
+  src/page_input.cpp   # keys, mouse and touch through the viewer's rows of the one table
+  ../src/window/actions.cpp)  # that table (illum/window/actions.h: GLFW's key codes only)
 target_link_libraries(illum_web PRIVATE illum::gl)
+# The page reads the scene format's ranges and the shortest-decimal messages of the core
+# (src/core/scene_values.h, decimal.h) for its controls' values.
+target_include_directories(illum_web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_compile_options(illum_web PRIVATE -Wall -Wextra)
 target_link_options(illum_web PRIVATE
   -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=0
-  "-sEXPORTED_FUNCTIONS=_illum_start,_illum_load,_illum_draw,_illum_error,_malloc,_free"
+  "-sEXPORTED_FUNCTIONS=_illum_start,_illum_load,_illum_set_view,_illum_set_decompose,\
+_illum_draw,_illum_error,_illum_state,_illum_set_material,_illum_set_light,_illum_set_camera,\
+_illum_set_background,_illum_select,_illum_probe,_illum_key,_illum_char,_illum_pointer,\
+_illum_wheel,_illum_tick,_illum_help,_illum_falloff,_malloc,_free"
   "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap")
 set_target_properties(illum_web PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${site})
 
@@ -32,7 +41,8 @@ set_target_properties(illum_web PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRE
 add_custom_target(illum_site ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory ${site}
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/site/index.html
-          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.js ${site}
+          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.js
+          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.css ${site}
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/../scenes ${site}/scenes
   COMMENT "Copying the site's pages and the example scenes" VERBATIM)
 add_dependencies(illum_site illum_web)
