@@ -59,7 +59,10 @@ void GpuMesh::release() {
   if (ibo) glDeleteBuffers(1, &ibo);
   if (keptVao) glDeleteVertexArrays(1, &keptVao);
   if (keptIbo) glDeleteBuffers(1, &keptIbo);
-  vao = vbo = ibo = keptVao = keptIbo = 0;
+  if (edgeVao) glDeleteVertexArrays(1, &edgeVao);
+  if (edgeIbo) glDeleteBuffers(1, &edgeIbo);
+  vao = vbo = ibo = keptVao = keptIbo = edgeVao = edgeIbo = 0;
+  edgeIndexCount = 0;
   solid = false;
   positions = {};
   triangles = {};
@@ -125,6 +128,29 @@ std::size_t GpuMesh::drawKept(const ScreenCullOptions& o) {
 void GpuMesh::draw() const {
   glBindVertexArray(vao);
   glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+void GpuMesh::drawEdges() {
+  if (edgeVao == 0) {
+    std::vector<GLuint> edges;
+    edges.reserve(triangles.size() * 6);
+    for (const glm::uvec3& t : triangles) edges.insert(edges.end(), {t.x, t.y, t.y, t.z, t.z, t.x});
+    glGenVertexArrays(1, &edgeVao);
+    glGenBuffers(1, &edgeIbo);
+    glBindVertexArray(edgeVao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIbo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)),
+                 edges.data(), GL_STATIC_DRAW);
+    edgeIndexCount = static_cast<GLsizei>(edges.size());
+  }
+  glBindVertexArray(edgeVao);
+  glDrawElements(GL_LINES, edgeIndexCount, GL_UNSIGNED_INT, nullptr);
 }
 
 }  // namespace illum::gl

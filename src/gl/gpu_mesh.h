@@ -28,6 +28,10 @@ struct GpuMesh {
   std::vector<std::size_t> rangeVertices;  // 1 + the largest vertex index of ranges 0..r
   ScreenCullScratch scratch;
   GLuint keptVao = 0, keptIbo = 0;
+  // Wireframe where OpenGL ES has no polygon mode (WebGL2): each triangle's three edges as
+  // lines, made at the first such draw and reused.
+  GLuint edgeVao = 0, edgeIbo = 0;
+  GLsizei edgeIndexCount = 0;
 
   /// Uploads m (normals computed if missing); `findSolid` runs boundsSolid for back-face culling.
   void upload(const Mesh& m, bool findSolid);
@@ -40,6 +44,8 @@ struct GpuMesh {
   std::size_t drawKept(const ScreenCullOptions& o);
   /// Draws every triangle with the bound program.
   void draw() const;
+  /// Draws every triangle's three edges as lines (what glPolygonMode(GL_LINE) draws).
+  void drawEdges();
 };
 
 }  // namespace illum::gl

@@ -37,13 +37,16 @@ Shading parseShading(const std::string& name) {
 namespace {
 
 #if defined(__EMSCRIPTEN__)
-// OpenGL ES 3.0 (WebGL2) lacks depth clamping, polygon modes (wireframe is drawn filled)
-// and GL_PROGRAM_POINT_SIZE (always on there); its glClearDepth takes a float.
+// OpenGL ES 3.0 (WebGL2) lacks depth clamping, polygon modes (a wireframe is drawn as the
+// triangles' edges: GpuMesh::drawEdges) and GL_PROGRAM_POINT_SIZE (always on there); its
+// glClearDepth takes a float.
+constexpr bool kEdgesForWireframe = true;
 void depthClamp(bool) {}
 void polygonLines(bool) {}
 void programPointSize(bool) {}
 void clearDepth(float d) { glClearDepthf(d); }
 #else
+constexpr bool kEdgesForWireframe = false;  // glPolygonMode(GL_LINE) does it
 void depthClamp(bool on) { on ? glEnable(GL_DEPTH_CLAMP) : glDisable(GL_DEPTH_CLAMP); }
 void polygonLines(bool on) { glPolygonMode(GL_FRONT_AND_BACK, on ? GL_LINE : GL_FILL); }
 void programPointSize(bool on) {
@@ -195,6 +198,11 @@ struct Renderer::Impl {
   // change a pixel (a mirroring M reverses the winding), and on the CPU first the
   // triangles that cannot give a pixel when cpuCulled says so.
   void drawLit(GpuMesh& mesh, const glm::mat4& M) {
+    if (kEdgesForWireframe && options.wireframe) {
+      mesh.drawEdges();
+      submitted += mesh.triangles.size();
+      return;
+    }
     const bool back = cullable(mesh, M);
     const bool mirrored = glm::determinant(glm::mat3(M)) < 0.0f;
     if (back) {
