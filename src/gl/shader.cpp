@@ -11,8 +11,11 @@ namespace {
 
 #if defined(__EMSCRIPTEN__)
 // WebGL2 compiles GLSL ES 3.00, which needs default precisions in the fragment stage; the
-// shaders are otherwise the same text (docs/web.md).
-constexpr const char* kVersion = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+// shaders are otherwise the same text (docs/web.md), but for ILLUM_NO_DEPTH_CLAMP: OpenGL ES
+// has no GL_DEPTH_CLAMP, which the sphere impostors' proxies need (sphere_vert.glsl).
+constexpr const char* kVersion =
+    "#version 300 es\nprecision highp float;\nprecision highp int;\n"
+    "#define ILLUM_NO_DEPTH_CLAMP 1\n";
 #else
 constexpr const char* kVersion = "#version 330 core\n";
 #endif

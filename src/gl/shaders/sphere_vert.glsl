@@ -10,4 +10,11 @@ void main() {
   vec4 p = uWorldFromObject * vec4(aPosition, 1.0);
   vPosition = p.xyz;
   gl_Position = uClipFromWorld * p;
+#ifdef ILLUM_NO_DEPTH_CLAMP
+  // Where OpenGL ES lacks GL_DEPTH_CLAMP (WebGL2), the proxy's vertices in front of the eye
+  // are kept within the near and far planes, so that clipping does not cut the proxy where
+  // the sphere itself is inside them: the pixels covered are the same (x, y and w are
+  // unchanged), and the fragment shader writes the sphere's own depth and clips it.
+  if (gl_Position.w > 0.0) gl_Position.z = clamp(gl_Position.z, -gl_Position.w, gl_Position.w);
+#endif
 }
