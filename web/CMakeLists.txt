@@ -22,6 +22,7 @@ add_executable(illum_web
   src/page.cpp         # the page's entry points: start, load a scene, draw, the controls
   src/page_state.cpp   # what the page holds: camera coordinates, probe, the state as JSON
   src/page_input.cpp   # keys, mouse and touch through the viewer's rows of the one table
+  src/present.cpp      # the frame onto the canvas: a float target, rounded as to8bit on the GPU
   ../src/window/actions.cpp)  # that table (illum/window/actions.h: GLFW's key codes only)
 target_link_libraries(illum_web PRIVATE illum::gl)
 # The page reads the scene format's ranges and the shortest-decimal messages of the core
@@ -33,7 +34,7 @@ target_link_options(illum_web PRIVATE
   "-sEXPORTED_FUNCTIONS=_illum_start,_illum_load,_illum_set_view,_illum_set_decompose,\
 _illum_draw,_illum_error,_illum_state,_illum_set_material,_illum_set_light,_illum_set_camera,\
 _illum_set_background,_illum_select,_illum_probe,_illum_key,_illum_char,_illum_pointer,\
-_illum_wheel,_illum_tick,_illum_help,_illum_falloff,_malloc,_free"
+_illum_wheel,_illum_tick,_illum_help,_illum_falloff,_illum_finish,_illum_set_present,_malloc,_free"
   "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap")
 set_target_properties(illum_web PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${site})
 

@@ -54,13 +54,20 @@
   // ---- Frames: one synchronous draw, or one per animation frame when asked. ----
   const illum = { lastFrameMs: 0, frames: 0 };
   window.illum = illum;
+  // One frame, complete on the canvas when it returns (for tests and timings).
   illum.draw = function () {
     const t0 = performance.now();
     const rc = num('illum_draw');
+    num('illum_finish');
     illum.lastFrameMs = performance.now() - t0;
     if (rc !== 0) throw new Error(moduleError());
     illum.frames++;
   };
+  // A frame for the screen: the browser shows it when the GPU is done.
+  function drawFrame() {
+    if (num('illum_draw') !== 0) throw new Error(moduleError());
+    illum.frames++;
+  }
   illum.state = () => (refresh(), JSON.parse(JSON.stringify(state)));
   let pending = false, lastTick = 0;
   function requestDraw() {
@@ -74,7 +81,7 @@
       } else {
         lastTick = 0;
       }
-      try { illum.draw(); } catch (e) { return fail(e.message); }
+      try { drawFrame(); } catch (e) { return fail(e.message); }
       syncControls();
       if (state.animate) requestDraw();
     });
@@ -511,6 +518,10 @@
     }
     const view = ['model', 'components', 'shading'].map((k) => params.get(k) || '');
     if (num('illum_set_view', ['string', 'string', 'string'], view) !== 0) return fail(moduleError());
+    // present=cpu: frames read back and rounded on the CPU (the tests' reference, same bytes).
+    if (params.has('present') && !/^(cpu|gpu)$/.test(params.get('present')))
+      return fail('present: expected "cpu" or "gpu", got "' + params.get('present') + '"');
+    num('illum_set_present', ['number'], [params.get('present') === 'cpu' ? 1 : 0]);
     if (params.get('view') === 'decompose') num('illum_set_decompose', ['number'], [1]);
     else if (params.has('view')) return fail('view: expected "decompose", got "' + params.get('view') + '"');
     refresh();

@@ -1,8 +1,8 @@
 // The web page's entry points (docs/web.md), called from web/site/illum-page.js through
 // ccall: make the WebGL2 context on the canvas, parse a scene with the core's reader, draw
 // it with the OpenGL renderer, and change what the page's controls change. A frame is drawn
-// into a float framebuffer, converted to 8 bits by the same to8bit as the command line
-// (docs/model.md §7), and copied onto the canvas. No formula lives in the page's JavaScript.
+// into a float target and written onto the canvas as the command line's to8bit rounds it
+// (present.h, docs/model.md §7). No formula lives in the page's JavaScript.
 
 #include <GLES3/gl3.h>
 #include <emscripten/emscripten.h>
@@ -41,33 +41,6 @@ int guarded(F f) {
   }
 }
 
-// Copies an 8-bit picture (row 0 at the top) onto the canvas through an RGBA8 texture.
-void present(const Image8& img) {
-  const std::size_t w = static_cast<std::size_t>(img.width),
-                    h = static_cast<std::size_t>(img.height);
-  std::vector<std::uint8_t> rgba(w * h * 4);
-  for (std::size_t y = 0; y < h; ++y)  // OpenGL's row 0 is the bottom
-    for (std::size_t x = 0; x < w; ++x) {
-      const std::uint8_t* p = &img.rgb[((h - 1 - y) * w + x) * 3];
-      std::uint8_t* q = &rgba[(y * w + x) * 4];
-      q[0] = p[0], q[1] = p[1], q[2] = p[2], q[3] = 255;
-    }
-  if (s.texture == 0) {
-    glGenTextures(1, &s.texture);
-    glGenFramebuffers(1, &s.readFbo);
-  }
-  glBindTexture(GL_TEXTURE_2D, s.texture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-               rgba.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.readFbo);
-  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.texture, 0);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, img.width, img.height, 0, 0, img.width, img.height, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
 // The overlay the page adds to the scene's: axes (Ctrl+r), the lights as points while the
 // mouse moves them, the probe's vectors as arrows (the desktop viewer's, apps/viewer).
 gl::Overlay pageOverlay() {
@@ -92,17 +65,20 @@ gl::Overlay pageOverlay() {
   return ov;
 }
 
-// One view of w x h with a component mask, as an 8-bit picture (row 0 at the top).
-Image8 drawView(int components) {
+// Draws one view of w x h with a component mask into the canvas at column x0.
+void drawView(int components, int x0) {
   gl::DrawOptions d = s.draw;
   d.width = s.width;
   d.height = s.height;
   d.components = components;
-  s.framebuffer->bind();
+  s.presenter->bindTarget(s.width, s.height);
   s.renderer->draw(*s.scene, d);
   const gl::Overlay ov = pageOverlay();
   if (!ov.lines.empty() || !ov.points.empty()) s.renderer->drawOverlay(*s.scene, ov, d);
-  return to8bit(s.framebuffer->read());
+  if (s.presentOnCpu)
+    s.presenter->bytesToCanvas(s.presenter->readBack(), x0);
+  else
+    s.presenter->toCanvas(x0);
 }
 
 void setCanvasSize() {
@@ -163,7 +139,7 @@ EMSCRIPTEN_KEEPALIVE int illum_start(int width, int height) {
     s.height = height;
     setCanvasSize();
     s.renderer = std::make_unique<gl::Renderer>();
-    s.framebuffer = std::make_unique<gl::Framebuffer>(width, height);
+    s.presenter = std::make_unique<Presenter>();
   });
 }
 
@@ -224,23 +200,23 @@ EMSCRIPTEN_KEEPALIVE int illum_draw() {
   return guarded([&] {
     scene();
     emscripten_webgl_make_context_current(s.context);
-    if (!s.decompose) return present(drawView(s.draw.components));
+    if (!s.decompose) return drawView(s.draw.components, 0);
     // illum decompose's panels (src/cpu/figures.cpp): each mask within the chosen components.
     const int masks[4] = {Ambient, Diffuse, Specular, AllComponents};
-    Image8 out;
-    out.width = 4 * s.width;
-    out.height = s.height;
-    out.rgb.assign(static_cast<std::size_t>(out.width) * out.height * 3, 0);
-    for (int k = 0; k < 4; ++k) {
-      const Image8 v = drawView(masks[k] & s.draw.components);
-      for (int y = 0; y < s.height; ++y)
-        std::memcpy(&out.rgb[(static_cast<std::size_t>(y) * out.width + k * s.width) * 3],
-                    &v.rgb[static_cast<std::size_t>(y) * s.width * 3],
-                    static_cast<std::size_t>(s.width) * 3);
-    }
-    present(out);
+    for (int k = 0; k < 4; ++k) drawView(masks[k] & s.draw.components, k * s.width);
   });
 }
+
+/// Waits until the last frame is complete on the canvas (a one-pixel read: for timings).
+EMSCRIPTEN_KEEPALIVE void illum_finish() {
+  std::uint8_t pixel[4];
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+}
+
+/// How frames reach the canvas: 0 converted on the GPU (default), 1 read back and converted
+/// on the CPU (the same bytes: the tests compare the two).
+EMSCRIPTEN_KEEPALIVE void illum_set_present(int cpu) { s.presentOnCpu = cpu != 0; }
 
 /// The last call's message (empty after a success).
 EMSCRIPTEN_KEEPALIVE const char* illum_error() { return s.error.c_str(); }

@@ -8,11 +8,11 @@
 #include <memory>
 #include <string>
 
-#include "illum/gl/framebuffer.h"
 #include "illum/gl/renderer.h"
 #include "illum/model.h"
 #include "illum/picker.h"
 #include "illum/scene.h"
+#include "present.h"
 
 namespace illum::web {
 
@@ -34,8 +34,9 @@ struct PageState {
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
   int width = 0, height = 0;  ///< one view (the canvas is 4 views wide when decomposed)
   std::unique_ptr<gl::Renderer> renderer;
-  std::unique_ptr<gl::Framebuffer> framebuffer;  ///< float, one view
-  std::unique_ptr<Scene> scene;                  ///< the last good scene
+  std::unique_ptr<Presenter> presenter;  ///< the float target and its way onto the canvas
+  bool presentOnCpu = false;             ///< through the CPU (the tests' reference path)
+  std::unique_ptr<Scene> scene;          ///< the last good scene
   std::string sceneName;
   std::string error;  ///< the last call's message
 
@@ -49,8 +50,6 @@ struct PageState {
   Probe probe;
   std::unique_ptr<Picker> picker;  ///< built on the first probe of a scene
   Pointer pointer;
-
-  unsigned texture = 0, readFbo = 0;  ///< the 8-bit picture, copied onto the canvas
 
   /// Places the scene's camera at (theta, phi, dist) about its target.
   void applyCamera();
