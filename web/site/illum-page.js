@@ -289,7 +289,9 @@
     window.illumError = undefined;
     refresh();
     loaded = JSON.parse(JSON.stringify(state));
-    showStatus(name + ' (' + width + 'x' + height + ')', false);
+    // What the OpenGL renderer leaves out of this scene, said under the canvas.
+    const notes = state.omissions.length ? '\n' + state.omissions.join('\n') : '';
+    showStatus(name + ' (' + width + 'x' + height + ')' + notes, false);
   }
   async function loadUrl(url) {
     const text = await fetchScene(url);

@@ -104,6 +104,10 @@ std::string stateJson() {
   j += std::string(", \"mouseMovesLight\": ") + boolean(s.mouseMovesLight);
   j += ", \"background\": " + vec(sc.background);
   j += ", \"ambient\": " + vec(sc.ambient);
+  j += ", \"omissions\": [";  // what the OpenGL renderer leaves out of this scene
+  const std::vector<std::string> notes = gl::glOmissions(sc);
+  for (std::size_t i = 0; i < notes.size(); ++i) j += (i ? ", " : "") + str(notes[i]);
+  j += "]";
   j += ", \"camera\": {\"theta\": " + num(s.theta) + ", \"phi\": " + num(s.phi) +
        ", \"dist\": " + num(s.dist) + ", \"target\": " + vec(c.target) +
        ", \"position\": " + vec(c.position) + ", \"up\": " + vec(c.up) +
