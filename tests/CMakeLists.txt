@@ -117,6 +117,27 @@ add_test(NAME web.page_draws_same_pixels
 # It runs `illum render --renderer gl` (a GL context: ILLUM_GL_TEST_PROPERTIES).
 set_tests_properties(web.page_draws_same_pixels PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
 set_tests_properties(web.page_draws_same_pixels PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The page in a real browser, driven by Playwright (tests/web/<name>.mjs under node; playwright-core
+# from web/package-lock.json, `make test` runs npm ci --prefix web): the pixels of every scene,
+# model, component and shading against `illum render` (page_pixels), the material, model and
+# light controls against the formula (sliders), the probe (probe), dropped and opened scene files
+# (drop), libg3x's mouse and keys (mouse_keys). Each serves a copy of build-web/site on a free
+# loopback port; skipped without node, chromium, the web build or web/node_modules.
+find_program(ILLUM_NODE node)
+foreach(name page_pixels sliders probe drop mouse_keys)
+  if(ILLUM_NODE)
+    add_test(NAME web.browser_${name}
+             COMMAND ${ILLUM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/${name}.mjs ${PROJECT_SOURCE_DIR}
+                     $<TARGET_FILE:illum> ${PROJECT_SOURCE_DIR}/build-web/site
+                     ${PROJECT_BINARY_DIR}/test-tmp/web-${name})
+  else()
+    add_test(NAME web.browser_${name} COMMAND sh -c "echo 'SKIP: node not installed'; exit 77")
+  endif()
+  set_tests_properties(web.browser_${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endforeach()
+# page_pixels runs `illum render --renderer gl` (a GL context: ILLUM_GL_TEST_PROPERTIES).
+set_tests_properties(web.browser_page_pixels PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
+set_tests_properties(web.browser_page_pixels PROPERTIES TIMEOUT 600)
 
 # Every C/C++ source formatted by .clang-format (make format fixes it).
 add_test(NAME format.clang_format
