@@ -1,0 +1,101 @@
+// Scene files dropped on the page or opened with #illum-file (issue 13 item 4, contract.md):
+// a bad one shows the command line's own located message (`illum render FILE` on the same
+// file, word for word, without its "illum: " prefix) in #illum-status (class "error") and in
+// window.illumError, and the last good scene stays drawn; a good one is drawn as `illum
+// render` draws it (>= 99 % of pixels within 3/255, the desktop GL renderer's tolerance).
+// The drop is a DataTransfer holding a File, dispatched as a 'drop' event on the canvas.
+//
+// Usage: node drop.mjs SOURCE_DIR ILLUM SITE SCRATCH_DIR
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { run } from './lib/harness.mjs';
+import { compare, describe, readPng } from './lib/png.mjs';
+
+const W = 160, H = 120;
+// Bad scenes, each refused by the scene reader with a place in the file.
+const BAD = {
+  'bad-value.json': '{\n  "lights": [{"position": [1, 2, "three"]}]\n}\n',
+  'bad-syntax.json': '{"objects": [\n  {"shape": "sphere",}\n]}\n',
+  'bad-range.json': '{"objects": [{"shape": "sphere", "material": {"shine": 1.5}}]}\n',
+};
+
+await run('drop', async (t) => {
+  const dir = join(t.scratch, 'files');
+  mkdirSync(dir, { recursive: true });
+  // The command line's message for FILE (named as the page names a dropped file: its name).
+  const cliMessage = (name) => {
+    writeFileSync(join(dir, name), BAD[name]);
+    const r = t.illum(['render', name, '-o', 'never.png', '-q'], dir);
+    if (r.status !== 1) throw new Error(`illum render ${name}: exit ${r.status}, expected 1 (bad input)`);
+    return r.stderr.trim().replace(/^illum: /, '');
+  };
+
+  const { page, ready, error } = await t.open(`scene=scenes/sphere.json&width=${W}&height=${H}`);
+  if (!t.ok('sphere.json loads', ready, error || '')) return;
+  const before = await t.canvas(page);
+  const status = () => page.evaluate(() => {
+    const s = document.getElementById('illum-status');
+    return { text: s.textContent, error: s.classList.contains('error'), illumError: window.illumError ?? null };
+  });
+  // drop(NAME, TEXT): a File in a DataTransfer, dropped on the canvas (dragenter, dragover, drop).
+  const drop = async (name, text) => {
+    const dt = await page.evaluateHandle(([n, s]) => {
+      const d = new DataTransfer();
+      d.items.add(new File([s], n, { type: 'application/json' }));
+      return d;
+    }, [name, text]);
+    for (const type of ['dragenter', 'dragover', 'drop']) await page.dispatchEvent('#illum-canvas', type, { dataTransfer: dt });
+    await dt.dispose();
+  };
+  // expectRefused(NAME, HOW): the page's message is the command line's; the picture stays.
+  const expectRefused = async (name, how) => {
+    const want = cliMessage(name);
+    // The page reads the file asynchronously: wait for its message (10 s at most).
+    await page.waitForFunction((w) => window.illumError === w, want, { timeout: 10000 }).catch(() => {});
+    const s = await status();
+    t.ok(`${how} ${name}: window.illumError is the command line's message`, s.illumError === want, `page "${s.illumError}", illum render "${want}"`);
+    t.ok(`${how} ${name}: #illum-status shows it as an error`, s.text.trim() === want && s.error, `"${s.text}" (class error: ${s.error})`);
+    await t.settle(page);
+    let c = compare(await t.canvas(page), before);
+    t.ok(`${how} ${name}: the last good scene stays drawn`, c && c.identical === 1, describe(c));
+    // And it stays after a frame drawn on demand (window.illum.draw(), contract.md).
+    const drew = await page.evaluate(() => { if (!window.illum || !window.illum.draw) return false; window.illum.draw(); return true; });
+    if (t.ok(`${how} ${name}: window.illum.draw() exists`, drew)) {
+      c = compare(await t.canvas(page), before);
+      t.ok(`${how} ${name}: ... and after window.illum.draw()`, c && c.identical === 1, describe(c));
+    }
+  };
+
+  await drop('bad-value.json', BAD['bad-value.json']);
+  await expectRefused('bad-value.json', 'dropped');
+  await drop('bad-syntax.json', BAD['bad-syntax.json']);
+  await expectRefused('bad-syntax.json', 'dropped');
+
+  // A good scene dropped: drawn as `illum render` draws it, and the error cleared.
+  const good = readFileSync(join(t.src, 'scenes', 'two-lights.json'), 'utf8');
+  await drop('two-lights.json', good);
+  // Loaded when the page clears window.illumError (contract.md: it is set when refused).
+  await page.waitForFunction(() => window.illumError === undefined || window.illumError === null, null, { timeout: 10000 }).catch(() => {});
+  await t.settle(page);
+  const cpuFile = join(t.scratch, 'two-lights.cpu.png');
+  t.render('scenes/two-lights.json', W, H, ['-q'], cpuFile);
+  let c = compare(await t.canvas(page), readPng(cpuFile));
+  t.ok('dropped two-lights.json: drawn as illum render draws it', c && c.within >= 0.99, describe(c));
+  const s = await status();
+  t.ok('dropped two-lights.json: no error shown', !s.error && !s.illumError, JSON.stringify(s));
+
+  // The file input: a bad file refused the same way, the dropped good scene staying.
+  if (await t.controls(page, 'file input', ['illum-file'])) {
+    const after = await t.canvas(page);
+    writeFileSync(join(dir, 'bad-range.json'), BAD['bad-range.json']);
+    await page.locator('#illum-file').setInputFiles(join(dir, 'bad-range.json'));
+    const want = cliMessage('bad-range.json');
+    await page.waitForFunction((w) => window.illumError === w, want, { timeout: 10000 }).catch(() => {});
+    const s2 = await status();
+    t.ok('#illum-file bad-range.json: the command line\'s message', s2.illumError === want && s2.text.trim() === want && s2.error,
+         `page "${s2.illumError}" / "${s2.text}", illum render "${want}"`);
+    await t.settle(page);
+    c = compare(await t.canvas(page), after);
+    t.ok('#illum-file bad-range.json: the last good scene stays drawn', c && c.identical === 1, describe(c));
+  }
+});
