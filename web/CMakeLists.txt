@@ -30,7 +30,8 @@ target_link_libraries(illum_web PRIVATE illum::gl)
 target_include_directories(illum_web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_compile_options(illum_web PRIVATE -Wall -Wextra)
 target_link_options(illum_web PRIVATE
-  -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=0
+  # SINGLE_FILE: the wasm inside illum.js, so that a page opened from disk can load it.
+  -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=0 -sSINGLE_FILE=1
   "-sEXPORTED_FUNCTIONS=_illum_start,_illum_load,_illum_set_view,_illum_set_decompose,\
 _illum_draw,_illum_error,_illum_state,_illum_set_material,_illum_set_light,_illum_set_camera,\
 _illum_set_background,_illum_select,_illum_probe,_illum_key,_illum_char,_illum_pointer,\
@@ -43,7 +44,10 @@ add_custom_target(illum_site ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory ${site}
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/site/index.html
           ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.js
-          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.css ${site}
+          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.css
+          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-fetch.js ${site}
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/../scenes ${site}/scenes
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_examples.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/../scenes ${site}/examples.js
   COMMENT "Copying the site's pages and the example scenes" VERBATIM)
 add_dependencies(illum_site illum_web)

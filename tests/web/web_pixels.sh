@@ -15,7 +15,7 @@ site=$src/build-web/site
 command -v emcmake >/dev/null || { echo "SKIP: emscripten not installed (make deps)"; exit 77; }
 chromium=$(command -v chromium || true)
 [ -n "$chromium" ] || { echo "SKIP: chromium not installed (apt-get install chromium)"; exit 77; }
-[ -f "$site/illum.wasm" ] || { echo "SKIP: no web build in $site (make web)"; exit 77; }
+[ -f "$site/illum.js" ] || { echo "SKIP: no web build in $site (make web)"; exit 77; }
 rm -rf "$out"; mkdir -p "$out"; out=$(realpath "$out")
 w=160 h=120
 

@@ -268,7 +268,7 @@
   async function fetchScene(url) {
     let response;
     try {
-      response = await fetch(url);
+      response = await window.illumFetch(url);
     } catch (e) {
       throw new Error(url + ': cannot fetch it (' + e.message + ')');
     }
