@@ -49,9 +49,13 @@ await run('probe', async (t) => {
     if (!t.ok(`${name}: window.illumProbe is set`, p && typeof p === 'object', JSON.stringify(p))) return;
     const want = shade({ m: material, P: hit.position, normal: hit.normal, eye: camera.position, lights });
     t.ok(`${name}: object`, p.object === 0, String(p.object));
-    const seen = Array.isArray(p.position) ? project(camera, p.position, W, H).map((v) => v.toFixed(2)).join(', ') : '?';
-    t.ok(`${name}: position`, near(p.position, hit.position),
-         `page ${fmt(p.position)} (the ray through canvas point (${seen})), formula ${fmt(hit.position)}`);
+    // Where the page's point is seen from the camera: the canvas point it probed.
+    const seen = Array.isArray(p.position) ? project(camera, p.position, W, H) : [NaN, NaN];
+    if (!t.ok(`${name}: position`, near(p.position, hit.position),
+              `page ${fmt(p.position)}, formula ${fmt(hit.position)}: the page probed canvas point ` +
+              `(${seen.map((v) => v.toFixed(2)).join(', ')}), ${(seen[0] - x).toFixed(2)} px right and ${(seen[1] - y).toFixed(2)} px down ` +
+              'of the click (the terms there are not compared)'))
+      return p;
     t.ok(`${name}: normal`, near(p.normal, hit.normal), `page ${fmt(p.normal)}, formula ${fmt(hit.normal)}`);
     for (const k of ['ambient', 'diffuse', 'specular', 'sum'])
       t.ok(`${name}: ${k}`, near(p[k], want[k]), `page ${fmt(p[k])}, formula ${fmt(want[k])}`);
