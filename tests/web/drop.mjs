@@ -87,9 +87,10 @@ await run('drop', async (t) => {
   // The file input: a bad file refused the same way, the dropped good scene staying.
   if (await t.controls(page, 'file input', ['illum-file'])) {
     const after = await t.canvas(page);
-    writeFileSync(join(dir, 'bad-range.json'), BAD['bad-range.json']);
-    await page.locator('#illum-file').setInputFiles(join(dir, 'bad-range.json'));
+    // The file written (by cliMessage) before the page is given it: a file changed after the
+    // browser took it cannot be read (NotReadableError).
     const want = cliMessage('bad-range.json');
+    await page.locator('#illum-file').setInputFiles(join(dir, 'bad-range.json'));
     await page.waitForFunction((w) => window.illumError === w, want, { timeout: 10000 }).catch(() => {});
     const s2 = await status();
     t.ok('#illum-file bad-range.json: the command line\'s message', s2.illumError === want && s2.text.trim() === want && s2.error,

@@ -39,7 +39,8 @@ export function setup(testName) {
   }
   const chromium = process.env.ILLUM_CHROMIUM || '/usr/bin/chromium';
   if (!existsSync(chromium)) skip(`no chromium at ${chromium} (make deps installs Debian's)`);
-  if (!existsSync(join(site, 'illum.wasm'))) skip(`no web build in ${site} (make web)`);
+  // The module: illum.js (with illum.wasm beside it, or inside it when built SINGLE_FILE).
+  if (!existsSync(join(site, 'index.html')) || !existsSync(join(site, 'illum.js'))) skip(`no web build in ${site} (make web)`);
   if (!existsSync(illum)) skip(`no ${illum} (make build)`);
   const require = createRequire(join(src, 'web', 'package.json'));
   let playwright;
