@@ -40,3 +40,10 @@ add_executable(embree_raw embree_raw.cpp)
 target_include_directories(embree_raw PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(embree_raw PRIVATE illum::cpu embree TBB::tbb)
 illum_program(embree_raw)
+
+# gl_frames: the native frame time of the OpenGL renderer on a scene file, as the web page
+# draws a frame (draw, float readback, to8bit), for bench/web/run.sh (docs/performance.md,
+# "The web page").
+add_executable(gl_frames web/gl_frames.cpp)
+target_link_libraries(gl_frames PRIVATE illum::gl illum::io)
+illum_program(gl_frames)
