@@ -85,6 +85,11 @@ await run('page_pixels', async (t) => {
   await check('two-lights.per-vertex@400x300', 'scenes/two-lights.json', '&shading=per-vertex',
               ['--shading', 'per-vertex'], 400, 300, 'report');
 
+  // Every file the pages asked the server for is in the site (a script the page names and
+  // the build does not copy is a 404 here; /favicon.ico is the browser's own asking).
+  const missing = [...new Set(t.notFound)].filter((p) => p !== '/favicon.ico');
+  t.ok('the site has every file the pages asked for', missing.length === 0, missing.length ? 'HTTP 404: ' + missing.join(', ') : '');
+
   console.log('\n| picture | within 3/255 of CPU | identical to CPU | within 3/255 of desktop GL |');
   console.log('|---|---|---|---|');
   for (const row of summary) console.log(`| ${row.join(' | ')} |`);

@@ -54,11 +54,16 @@ export function setup(testName) {
   return { src, illum, site, scratch, chromium, playwright, testName };
 }
 
-/** Serves `root` on 127.0.0.1 on a free port: {url, close()}. Plain GET of files only. */
+/**
+ * Serves `root` on 127.0.0.1 on a free port: {url, notFound, close()}. Plain GET of files
+ * only; notFound lists the paths asked for that are not there.
+ */
 export async function serve(root) {
+  const notFound = [];
   const server = createServer((req, res) => {
     const path = normalize(join(root, decodeURIComponent(new URL(req.url, 'http://x').pathname)));
     if (!path.startsWith(root + sep) || !existsSync(path) || !statSync(path).isFile()) {
+      notFound.push(new URL(req.url, 'http://x').pathname);
       res.writeHead(404, { 'Content-Type': 'text/plain' });
       res.end('not found');
       return;
@@ -70,6 +75,7 @@ export async function serve(root) {
   const url = `http://127.0.0.1:${server.address().port}/`;
   return {
     url,
+    notFound,
     close: () => new Promise((ok) => {
       server.close(ok);
       server.closeAllConnections?.();  // node >= 18.2: no keep-alive socket holds the exit
@@ -90,7 +96,7 @@ export async function run(testName, body) {
   const server = await serve(root);
   let browser = null, failures = 0;
   const t = {
-    ...env, root, url: server.url,
+    ...env, root, url: server.url, notFound: server.notFound,
     ok(name, pass, detail = '') {
       console.log(`${pass ? 'ok' : 'FAIL'} ${name}${detail ? ': ' + detail : ''}`);
       if (!pass) ++failures;
@@ -111,15 +117,16 @@ export async function run(testName, body) {
       return r;
     },
     /**
-     * Opens index.html?QUERY in a fresh page and waits for illumReady or illumError:
-     * {page, ready, error, logs}. The viewport holds a 4W x H decomposition.
+     * Opens index.html?QUERY in a fresh page (from the loopback server, or from `base`: a
+     * file:// folder) and waits for illumReady or illumError: {page, ready, error, logs}. The
+     * viewport holds a 4W x H decomposition.
      */
-    async open(query, { timeout = 60000 } = {}) {
+    async open(query, { timeout = 60000, base = server.url } = {}) {
       const page = await browser.newPage({ viewport: { width: 1800, height: 1400 }, deviceScaleFactor: 1 });
       const logs = [];
       page.on('console', (m) => logs.push(`console.${m.type()}: ${m.text()}`));
       page.on('pageerror', (e) => logs.push(`page error: ${e.message}`));
-      await page.goto(server.url + 'index.html?' + query);
+      await page.goto(base + 'index.html?' + query);
       try {
         await page.waitForFunction(() => window.illumReady === true || window.illumError !== undefined, null, { timeout });
       } catch {
