@@ -14,7 +14,7 @@
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { run } from './lib/harness.mjs';
-import { compare, describe, readPng } from './lib/png.mjs';
+import { compare, crop, describe, readPng } from './lib/png.mjs';
 
 const MIN = 0.99;  // the desktop GL renderer's tolerance against the CPU picture
 // Scenes the page refuses as docs/web.md's "Not done yet" says (mesh files, image textures):
@@ -84,6 +84,27 @@ await run('page_pixels', async (t) => {
               ['--model', 'opengl', '--shading', 'per-vertex'], 160, 120, 'report');
   await check('two-lights.per-vertex@400x300', 'scenes/two-lights.json', '&shading=per-vertex',
               ['--shading', 'per-vertex'], 400, 300, 'report');
+
+  // The decomposition view (&view=decompose: four W x H panels side by side, ambient | diffuse
+  // | specular | sum, contract.md), each panel against `illum render --components` of its term
+  // (`illum decompose` draws the same terms, with separators and labels over its pictures; the
+  // page labels its panels in HTML).
+  for (const [scene, w, h] of [['decompose', 160, 120], ['primitives', 160, 120], ['two-lights', 200, 150]]) {
+    const name = `${scene}.view=decompose@${w}x${h}`;
+    const { page, ready, error } = await t.open(`scene=scenes/${scene}.json&width=${w}&height=${h}&view=decompose`);
+    const img = ready ? await t.canvas(page) : null;
+    await page.close();
+    if (!t.ok(`${name} loads`, ready, error || '') ||
+        !t.ok(`${name}: the canvas is 4W x H`, img.width === 4 * w && img.height === h, `${img.width}x${img.height}`))
+      continue;
+    for (const [k, term] of ['ambient', 'diffuse', 'specular', 'all'].entries()) {
+      const file = join(t.scratch, `${name}.${term}.cpu.png`);
+      t.render(`scenes/${scene}.json`, w, h, ['-q', '--components', term === 'all' ? 'ambient,diffuse,specular' : term], file);
+      const c = compare(crop(img, k * w, 0, w, h), readPng(file));
+      t.ok(`${name} panel ${k + 1} against illum render --components ${term} (CPU)`, c && c.within >= MIN, describe(c));
+      if (c) summary.push([`${name} panel ${k + 1} (${term})`, (100 * c.within).toFixed(2) + ' %', (100 * c.identical).toFixed(2) + ' %', '—']);
+    }
+  }
 
   // Every file the pages asked the server for is in the site (a script the page names and
   // the build does not copy is a 404 here; /favicon.ico is the browser's own asking).

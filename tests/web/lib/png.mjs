@@ -59,6 +59,14 @@ export const decodeDataUrl = (url) =>
 /** [r, g, b] of pixel (x, y). */
 export const pixel = (img, x, y) => Array.from(img.rgb.subarray(3 * (y * img.width + x), 3 * (y * img.width + x) + 3));
 
+/** The w x h part of a picture whose top-left corner is (x0, y0). */
+export function crop(img, x0, y0, w, h) {
+  const rgb = new Uint8Array(w * h * 3);
+  for (let y = 0; y < h; ++y)
+    rgb.set(img.rgb.subarray(3 * ((y0 + y) * img.width + x0), 3 * ((y0 + y) * img.width + x0 + w)), 3 * y * w);
+  return { width: w, height: h, rgb };
+}
+
 /**
  * Two pictures of the same size: {within: fraction of pixels whose every channel differs by at
  * most tolerance/255, identical: fraction equal, worst: largest difference}; null when the
