@@ -122,11 +122,11 @@ set_tests_properties(web.page_draws_same_pixels PROPERTIES TIMEOUT 600 SKIP_RETU
 # model, component and shading against `illum render` (page_pixels), the material, model and
 # light controls against the formula (sliders), the probe (probe), dropped and opened scene files
 # (drop), libg3x's mouse and keys (mouse_keys), the share link and PNG download
-# (share_download), the site opened from a folder on disk (file_url). Each serves a copy of
-# build-web/site on a free loopback port; skipped without node, chromium, the web build or
-# web/node_modules.
+# (share_download), the site opened from a folder on disk (file_url), one-finger orbit and pinch
+# zoom (touch). Each serves a copy of build-web/site on a free loopback port; skipped without
+# node, chromium, the web build or web/node_modules.
 find_program(ILLUM_NODE node)
-foreach(name page_pixels sliders probe drop mouse_keys share_download file_url)
+foreach(name page_pixels sliders probe drop mouse_keys share_download file_url touch)
   if(ILLUM_NODE)
     add_test(NAME web.browser_${name}
              COMMAND ${ILLUM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/${name}.mjs ${PROJECT_SOURCE_DIR}

@@ -119,10 +119,10 @@ export async function run(testName, body) {
     /**
      * Opens index.html?QUERY in a fresh page (from the loopback server, or from `base`: a
      * file:// folder) and waits for illumReady or illumError: {page, ready, error, logs}. The
-     * viewport holds a 4W x H decomposition.
+     * viewport holds a 4W x H decomposition; `touch`: a touch screen.
      */
-    async open(query, { timeout = 60000, base = server.url } = {}) {
-      const page = await browser.newPage({ viewport: { width: 1800, height: 1400 }, deviceScaleFactor: 1 });
+    async open(query, { timeout = 60000, base = server.url, touch = false } = {}) {
+      const page = await browser.newPage({ viewport: { width: 1800, height: 1400 }, deviceScaleFactor: 1, hasTouch: touch });
       const logs = [];
       page.on('console', (m) => logs.push(`console.${m.type()}: ${m.text()}`));
       page.on('pageerror', (e) => logs.push(`page error: ${e.message}`));
