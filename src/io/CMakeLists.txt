@@ -1,7 +1,8 @@
 # illum::io: files. Mesh import (assimp, behind strict readers of our own), images (stb),
 # PNG streaming (zlib), outputs that appear whole or not at all, fonts for labels.
 add_library(illum_io STATIC
-  image_file.cpp      # PNG/JPEG output, image files read with their size checked first
+  image_file.cpp      # PNG/JPEG output, written atomically
+  image_read.cpp      # image files read with their size checked first (the web page's too)
   input_file.cpp      # opening regular files only, with their size
   mesh_file.cpp       # OBJ, PLY, STL, OFF... through assimp, validated first
   output_file.cpp     # illum::OutputFile: a temporary file renamed into place
