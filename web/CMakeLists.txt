@@ -23,8 +23,16 @@ add_executable(illum_web
   src/page_state.cpp   # what the page holds: camera coordinates, probe, the state as JSON
   src/page_input.cpp   # keys, mouse and touch through the viewer's rows of the one table
   src/present.cpp      # the frame onto the canvas: a float target, rounded as to8bit on the GPU
+  src/assets.cpp       # the files a scene names, from the module's file system
+  src/obj_reader.cpp   # OBJ meshes as the desktop's assimp reads them
+  src/stb_image.cpp    # stb_image's implementation (the desktop links libstb)
+  ../src/io/image_read.cpp   # image files, read as the desktop reads them
+  ../src/io/input_file.cpp   # regular files only, as on the desktop
   ../src/window/actions.cpp)  # that table (illum/window/actions.h: GLFW's key codes only)
 target_link_libraries(illum_web PRIVATE illum::gl)
+# stb_image from Debian's libstb-dev: its folder searched last, after emscripten's own headers.
+target_compile_options(illum_web PRIVATE -idirafter /usr/include/stb)
+set_source_files_properties(src/stb_image.cpp PROPERTIES COMPILE_OPTIONS -w)
 # The page reads the scene format's ranges and the shortest-decimal messages of the core
 # (src/core/scene_values.h, decimal.h) for its controls' values.
 target_include_directories(illum_web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
@@ -35,8 +43,10 @@ target_link_options(illum_web PRIVATE
   "-sEXPORTED_FUNCTIONS=_illum_start,_illum_load,_illum_set_view,_illum_set_decompose,\
 _illum_draw,_illum_error,_illum_state,_illum_set_material,_illum_set_light,_illum_set_camera,\
 _illum_set_background,_illum_select,_illum_probe,_illum_key,_illum_char,_illum_pointer,\
-_illum_wheel,_illum_tick,_illum_help,_illum_falloff,_illum_finish,_illum_set_present,_malloc,_free"
-  "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap")
+_illum_wheel,_illum_tick,_illum_help,_illum_falloff,_illum_finish,_illum_set_present,\
+_illum_asset_paths,_malloc,_free"
+  # FS: site/illum-assets.js writes the scene's files into the module's file system.
+  -sFORCE_FILESYSTEM=1 "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap,FS")
 set_target_properties(illum_web PROPERTIES OUTPUT_NAME illum RUNTIME_OUTPUT_DIRECTORY ${site})
 
 # The static files and the example scenes, copied at each build.
@@ -45,7 +55,8 @@ add_custom_target(illum_site ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/site/index.html
           ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.js
           ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-page.css
-          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-fetch.js ${site}
+          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-fetch.js
+          ${CMAKE_CURRENT_SOURCE_DIR}/site/illum-assets.js ${site}
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/../scenes ${site}/scenes
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_examples.py
           ${CMAKE_CURRENT_SOURCE_DIR}/../scenes ${site}/examples.js
