@@ -141,6 +141,31 @@ endforeach()
 set_tests_properties(web.browser_page_pixels PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
 set_tests_properties(web.browser_page_pixels PROPERTIES TIMEOUT 600)
 
+# The web page's OBJ reader and assets (web/src, compiled natively here) against the desktop's
+# loadMesh and fileAssets: the same meshes and messages (tests/web/obj_parity_test.cpp).
+add_executable(web_obj_tests web/obj_parity_test.cpp ${PROJECT_SOURCE_DIR}/web/src/obj_reader.cpp
+               ${PROJECT_SOURCE_DIR}/web/src/assets.cpp)
+target_link_libraries(web_obj_tests PRIVATE illum::io GTest::gtest GTest::gtest_main)
+target_include_directories(web_obj_tests PRIVATE ${PROJECT_SOURCE_DIR}/src
+                           ${PROJECT_SOURCE_DIR}/web/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(web_obj_tests PRIVATE ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ILLUM_TEST_TMP="${PROJECT_BINARY_DIR}/test-tmp")
+illum_defaults(web_obj_tests)
+add_test(NAME web.obj_meshes_match_desktop COMMAND web_obj_tests)
+set_tests_properties(web.obj_meshes_match_desktop PROPERTIES TIMEOUT 300)
+# The same readers compiled to WebAssembly give the same meshes and images as natively, bit for
+# bit (tests/web/assets_wasm.sh); skipped without emscripten, node or the web build.
+add_executable(web_asset_digest web/asset_digest.cpp ${PROJECT_SOURCE_DIR}/web/src/obj_reader.cpp)
+target_link_libraries(web_asset_digest PRIVATE illum::io)
+target_include_directories(web_asset_digest PRIVATE ${PROJECT_SOURCE_DIR}/src
+                           ${PROJECT_SOURCE_DIR}/web/src)
+illum_defaults(web_asset_digest)
+add_test(NAME web.assets_wasm_match_native
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/assets_wasm.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:web_asset_digest> ${PROJECT_SOURCE_DIR}/build-web
+                 ${PROJECT_BINARY_DIR}/test-tmp/web-assets-wasm)
+set_tests_properties(web.assets_wasm_match_native PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # Every C/C++ source formatted by .clang-format (make format fixes it).
 add_test(NAME format.clang_format
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.sh ${PROJECT_SOURCE_DIR})
