@@ -85,6 +85,11 @@ await run('page_pixels', async (t) => {
   await check('two-lights.per-vertex@400x300', 'scenes/two-lights.json', '&shading=per-vertex',
               ['--shading', 'per-vertex'], 400, 300, 'report');
 
+  // The frame through the read-back path (&present=cpu: the module's to8bit on the CPU, then
+  // the bytes onto the canvas) instead of the default GPU pass that rounds as to8bit does.
+  for (const scene of ['sphere', 'primitives'])
+    await check(`${scene}.present=cpu`, `scenes/${scene}.json`, '&present=cpu', [], 160, 120);
+
   // The decomposition view (&view=decompose: four W x H panels side by side, ambient | diffuse
   // | specular | sum, contract.md), each panel against `illum render --components` of its term
   // (`illum decompose` draws the same terms, with separators and labels over its pictures; the
