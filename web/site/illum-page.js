@@ -275,10 +275,8 @@
     if (!response.ok) throw new Error(url + ': cannot fetch it (HTTP ' + response.status + ')');
     const text = await response.text();
     // The mesh and image files it names, into the module's file system (illum-assets.js).
-    if (window.illumFetchAssets && Module._illum_asset_paths) {
-      const paths = str('illum_asset_paths', ['string', 'string', 'string'], [url, text, dirname(url)]);
-      await window.illumFetchAssets(Module, url, paths.split('\n').filter((p) => p));
-    }
+    // (rounds: the scene's meshes and images, then the .mtl files those OBJ files name).
+    await window.illumFetchSceneAssets(Module, url, text, dirname(url));
     return text;
   }
   // Loads scene text; on success the page shows it, on failure the last good scene stays.

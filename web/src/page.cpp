@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "assets.h"
 #include "core/decimal.h"
 #include "core/scene_values.h"  // the scene format's ranges, for the controls' values
 #include "illum/error.h"
@@ -149,8 +150,8 @@ EMSCRIPTEN_KEEPALIVE int illum_start(int width, int height) {
 /// stays. Returns 0, or 1 with the located message.
 EMSCRIPTEN_KEEPALIVE int illum_load(const char* name, const char* text, const char* baseDir) {
   return guarded([&] {
-    auto next = std::make_unique<Scene>(parseScene(text, name, baseDir && *baseDir ? baseDir : ".",
-                                                   SceneAssets{} /*pageAssets()*/));
+    auto next = std::make_unique<Scene>(
+        parseScene(text, name, baseDir && *baseDir ? baseDir : ".", pageAssets()));
     emscripten_webgl_make_context_current(s.context);
     s.renderer->setScene(*next);
     s.scene = std::move(next);
