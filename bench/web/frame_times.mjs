@@ -20,7 +20,7 @@
 //   node bench/web/frame_times.mjs [--site build-web/site] [--modules web/node_modules]
 //        [--build build] [--illum BUILD/illum] [--scenes sphere,two-lights,...] [--sizes 800x600,320x240]
 //        [--frames 30] [--rounds 3] [--loads 5] [--native-runs 5] [--out DIR] [--images DIR]
-//        [--picture-size 320x240] [--chromium /usr/bin/chromium]
+//        [--picture-size 320x240] [--illum-query present=cpu] [--chromium /usr/bin/chromium]
 //
 // Serves the site, bench/web, bench/scenes and three.js on 127.0.0.1 on a free port (stopped at
 // the end); nothing comes from the internet. bench/web/run.sh is the one command.
@@ -51,9 +51,10 @@ const parseSize = (s) => s.split('x').map(Number);
 const sizes = opt('sizes', '800x600,320x240').split(',').map(parseSize);
 const pictureSize = parseSize(opt('picture-size', '320x240'));
 // scene name -> URL on the server (and file in the tree)
-const sceneUrl = (name) => (name.startsWith('mesh') || name === 'shine' ? '/bench/scenes/' : '/scenes/') + name + '.json';
+// (scenes/NAME.json, the site's copy of the example scenes, else bench/scenes/NAME.json)
+const sceneUrl = (name) => (fs.existsSync(path.join(root, 'scenes', name + '.json')) ? '/scenes/' : '/bench/scenes/') + name + '.json';
 const sceneFile = (name) => path.join(root, sceneUrl(name).slice(1));
-const scenes = opt('scenes', 'sphere,two-lights,primitives,overlays,decompose,mesh100k').split(',');
+const scenes = opt('scenes', 'empty,sphere,two-lights,primitives,overlays,decompose,mesh100k').split(',');
 
 for (const [what, p] of [['site', path.join(site, 'index.html')], ['three.js', path.join(modules, 'three', 'build', 'three.module.js')],
   ['playwright-core', path.join(modules, 'playwright-core', 'index.mjs')], ['chromium', chromiumPath]])
@@ -90,9 +91,11 @@ const median = (v) => {
 const f1 = (x) => (Number.isFinite(x) ? x.toFixed(1) : '—');
 const f2 = (x) => (Number.isFinite(x) ? x.toFixed(2) : '—');
 const load = () => os.loadavg().map((x) => x.toFixed(2)).join(' ');
-const illumUrl = (scene, w, h) => `${base}/index.html?scene=${encodeURIComponent(sceneUrl(scene))}&width=${w}&height=${h}`;
-const threeUrl = (scene, w, h, mapping = 'literal') =>
-  `${base}/bench/web/three.html?scene=${encodeURIComponent(sceneUrl(scene))}&width=${w}&height=${h}&mapping=${mapping}`;
+const illumQuery = opt('illum-query', '');  // more of the page's URL parameters, e.g. present=cpu
+const illumUrl = (scene, w, h) =>
+  `${base}/index.html?scene=${encodeURIComponent(sceneUrl(scene))}&width=${w}&height=${h}${illumQuery ? '&' + illumQuery : ''}`;
+const threeUrl = (scene, w, h, mapping = 'literal', extra = '') =>
+  `${base}/bench/web/three.html?scene=${encodeURIComponent(sceneUrl(scene))}&width=${w}&height=${h}&mapping=${mapping}${extra}`;
 
 // Records performance.now() (milliseconds since navigation start) when the page sets its flag.
 const readyProbe = (flag) => `Object.defineProperty(window, ${JSON.stringify(flag)}, { configurable: true,
@@ -132,9 +135,9 @@ async function open(url, flag, errorFlag, w, h) {
   if (error) throw new Error(`${url}: ${error}`);
   const ready = await page.evaluate(() => window.__benchReadyAt);
   const runtime = await page.evaluate(() => window.__benchRuntimeAt);
-  const wasm = await page.evaluate(() => {  // when illum.wasm had arrived
-    const e = performance.getEntriesByType('resource').find((r) => r.name.endsWith('.wasm'));
-    return e ? e.responseEnd : undefined;
+  const wasm = await page.evaluate(() => {  // when the module's files (illum.js, illum.wasm unless inside it) had arrived
+    const e = performance.getEntriesByType('resource').filter((r) => /\/illum\.(js|wasm)$/.test(new URL(r.name).pathname));
+    return e.length ? Math.max(...e.map((r) => r.responseEnd)) : undefined;
   });
   return { page, context, ready, wall, runtime, wasm };
 }
@@ -245,21 +248,23 @@ try {
       mode = await illumMode(a.page);
       threeInfo = await b.page.evaluate(() => window.threeInfo);
       row.threeTriangles = threeInfo.drawnTriangles;
-      const ti = [], tt = [];
-      if (mode !== 'reload') {
-        await drawFrames(a.page, 'illum', mode, 3);
-        await drawFrames(b.page, 'three', mode, 3);
-        for (let r = 0; r < rounds; ++r) {
-          ti.push(...(await drawFrames(a.page, 'illum', mode, frames)));
-          tt.push(...(await drawFrames(b.page, 'three', mode, frames)));
-        }
-      } else {
-        tt.push(...(await drawFrames(b.page, 'three', mode, frames * rounds)));
+      // and three.js drawing as illum's page does (float target + a present pass): what that costs
+      const bf = await open(threeUrl(scene, w, h, 'literal', '&target=float'), 'threeReady', 'threeError', w, h);
+      const ti = [], tt = [], tf = [];
+      await drawFrames(b.page, 'three', mode, 3);
+      await drawFrames(bf.page, 'three', mode, 3);
+      if (mode !== 'reload') await drawFrames(a.page, 'illum', mode, 3);
+      for (let r = 0; r < rounds; ++r) {
+        if (mode !== 'reload') ti.push(...(await drawFrames(a.page, 'illum', mode, frames)));
+        tt.push(...(await drawFrames(b.page, 'three', mode, frames)));
+        tf.push(...(await drawFrames(bf.page, 'three', mode, frames)));
       }
+      await bf.context.close();
       row.illumMode = mode;
       row.illumFrameMs = mode === 'reload' ? row.illumFirstFrameMs : median(ti);
       row.threeFrameMs = median(tt);
-      if (w === pictureSize[0] && h === pictureSize[1]) {
+      row.threeFloatFrameMs = median(tf);
+      if (w === pictureSize[0] && h === pictureSize[1] && scene !== 'empty') {
         const c = await open(threeUrl(scene, w, h, 'matched'), 'threeReady', 'threeError', w, h);
         const file = path.join(imagesDir, `web-vs-three-${scene}.png`);
         row.picture = path.relative(root, file);
@@ -276,7 +281,7 @@ try {
       }
       row.nativeCommandMs = nativeCommand(scene, w, h);
       results.sizes.push(row);
-      console.error(`${scene} ${w}x${h}: illum ${f2(row.illumFrameMs)} ms (${mode}), three.js ${f2(row.threeFrameMs)} ms, ` +
+      console.error(`${scene} ${w}x${h}: illum ${f2(row.illumFrameMs)} ms (${mode}), three.js ${f2(row.threeFrameMs)} ms (float target ${f2(row.threeFloatFrameMs)}), ` +
         `native ${f2(row.nativeDrawMs)} / ${f2(row.nativePageLikeMs)} ms, first frame ${f1(row.illumFirstFrameMs)} ms (load ${row.load})`);
     }
   }
@@ -306,19 +311,19 @@ fs.writeFileSync(path.join(outDir, 'frame_times.json'), JSON.stringify(results, 
 const out = [];
 out.push(`date: ${results.date}; machine: ${results.machine}; load average before: ${results.loadBefore}, after: ${results.loadAfter}`);
 out.push(`browser: chromium ${results.chromium} headless, WebGL2 on ANGLE/SwiftShader (${threeInfo.renderer || '?'}); three.js r${results.three}`);
-out.push(`native: ${results.nativeRenderer}; illum page frames by ${[...new Set(results.sizes.map((r) => r.illumMode))].join(', ')}`);
+out.push(`native: ${results.nativeRenderer}; illum page frames by ${[...new Set(results.sizes.map((r) => r.illumMode))].join(', ')}${illumQuery ? ', page URL + &' + illumQuery : ''}`);
 out.push(`medians: ${frames * rounds} frames each (${rounds} alternating batches), ${loads} fresh loads each for the first frame`);
 out.push('');
-out.push('| scene | size | illum page frame | three.js frame | three.js / illum | native frame: draw | native: draw + readback + to8bit | page / native draw | page / native draw + readback | first frame (navigation → illumReady) | three.js first frame | `illum render --renderer gl` whole command | three.js triangles |');
-out.push('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
+out.push('| scene | size | illum page frame | three.js frame | three.js / illum | three.js via a float target + present pass | native frame: draw | native: draw + readback + to8bit | page / native draw | page / native draw + readback | first frame (navigation → illumReady) | three.js first frame | `illum render --renderer gl` whole command | three.js triangles |');
+out.push('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
 for (const r of results.sizes)
-  out.push(`| ${r.scene} | ${r.width}x${r.height} | ${f2(r.illumFrameMs)} ms | ${f2(r.threeFrameMs)} ms | ${f2(r.threeFrameMs / r.illumFrameMs)} | ` +
+  out.push(`| ${r.scene} | ${r.width}x${r.height} | ${f2(r.illumFrameMs)} ms | ${f2(r.threeFrameMs)} ms | ${f2(r.threeFrameMs / r.illumFrameMs)} | ${f2(r.threeFloatFrameMs)} ms | ` +
     `${f2(r.nativeDrawMs)} ms | ${f2(r.nativePageLikeMs)} ms | ${f2(r.illumFrameMs / r.nativeDrawMs)} | ${f2(r.illumFrameMs / r.nativePageLikeMs)} | ` +
     `${Math.round(r.illumFirstFrameMs)} ms | ${Math.round(r.threeFirstFrameMs)} ms | ${Math.round(r.nativeCommandMs)} ms | ${r.threeTriangles} |`);
 out.push('');
-out.push('First frame of illum\'s page, medians, ms from navigation start: illum.wasm received, WebAssembly runtime up (compiled, instantiated), first frame complete (illumReady); and wall time from page.goto to illumReady.');
+out.push('First frame of illum\'s page, medians, ms from navigation start: the module received (illum.js, and illum.wasm where it is a file of its own), WebAssembly runtime up (compiled, instantiated), first frame complete (illumReady); and wall time from page.goto to illumReady.');
 out.push('');
-out.push('| scene | size | illum.wasm received | runtime up | first frame | wall, goto → illumReady |');
+out.push('| scene | size | module received | runtime up | first frame | wall, goto → illumReady |');
 out.push('|---|---|---:|---:|---:|---:|');
 for (const r of results.sizes)
   out.push(`| ${r.scene} | ${r.width}x${r.height} | ${Math.round(r.illumWasmMs)} | ${Math.round(r.illumRuntimeMs)} | ${Math.round(r.illumFirstFrameMs)} | ${Math.round(r.illumFirstFrameWallMs)} |`);

@@ -4,7 +4,10 @@
 // comes from web/node_modules/three (npm `three`, pinned in web/package.json), nothing from the
 // internet.
 //
-//   three.html?scene=URL&width=W&height=H[&mapping=literal|matched]
+//   three.html?scene=URL&width=W&height=H[&mapping=literal|matched][&target=float]
+//
+// target=float draws as illum's page does, for the comparison of what that costs: into an RGBA32F
+// render target, then a pass that copies it onto the canvas rounded to 8 bits (texelFetch).
 //
 // sets window.threeReady after the first complete frame (window.threeError otherwise) and
 // exposes window.threeDraw(): one frame, drawn synchronously and finished (a 1-pixel
@@ -253,9 +256,31 @@ export async function runPage() {
     const { scene, camera, triangles } = buildScene(json, width, height, { mapping });
     const gl = renderer.getContext();
     const pixel = new Uint8Array(4);
+    let render = () => renderer.render(scene, camera);
+    if (params.get('target') === 'float') {
+      const target = new THREE.WebGLRenderTarget(width, height, {
+        type: THREE.FloatType, depthBuffer: true, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter });
+      const present = new THREE.Scene();
+      present.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), new THREE.ShaderMaterial({
+        uniforms: { picture: { value: target.texture } },
+        vertexShader: 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }',
+        fragmentShader: `uniform sampler2D picture;
+          void main() {
+            vec3 c = clamp(texelFetch(picture, ivec2(gl_FragCoord.xy), 0).rgb, 0.0, 1.0);
+            gl_FragColor = vec4(floor(c * 255.0 + 0.5) / 255.0, 1.0);
+          }`,
+      })));
+      const flat = new THREE.OrthographicCamera();
+      render = () => {
+        renderer.setRenderTarget(target);
+        renderer.render(scene, camera);
+        renderer.setRenderTarget(null);
+        renderer.render(present, flat);
+      };
+    }
     window.threeDraw = () => {
       const t0 = performance.now();
-      renderer.render(scene, camera);
+      render();
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);  // waits for the frame
       const ms = performance.now() - t0;
       window.threeLastFrameMs = ms;
@@ -267,7 +292,10 @@ export async function runPage() {
       drawnTriangles: renderer.info.render.triangles,
       calls: renderer.info.render.calls,
       three: THREE.REVISION,
-      renderer: gl.getParameter(gl.RENDERER),
+      renderer: (() => {  // WebGL masks GL_RENDERER; chromium still tells it through this extension
+        const ext = gl.getExtension('WEBGL_debug_renderer_info');
+        return ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
+      })(),
     };
     status.textContent = sceneUrl + ' (' + width + 'x' + height + ', three.js r' + THREE.REVISION + ')';
     window.threeReady = true;
