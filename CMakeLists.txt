@@ -40,6 +40,9 @@ set(ILLUM_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH
 if(ILLUM_WITH_EMBREE AND NOT ILLUM_WITH_IO)
   message(FATAL_ERROR "ILLUM_WITH_EMBREE needs ILLUM_WITH_IO")
 endif()
+if(ILLUM_WITH_EMBREE AND NOT ILLUM_WITH_TBB)  # its tiles run on the core's parallelFor
+  message(FATAL_ERROR "ILLUM_WITH_EMBREE needs ILLUM_WITH_TBB")
+endif()
 if(ILLUM_WITH_GLFW AND NOT (ILLUM_WITH_GL AND ILLUM_WITH_IO))
   message(FATAL_ERROR "ILLUM_WITH_GLFW needs ILLUM_WITH_GL and ILLUM_WITH_IO")
 endif()

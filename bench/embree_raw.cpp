@@ -7,7 +7,7 @@
 //    through each pixel centre (clipped to [near, far] along the view axis), at each hit one
 //    shadow ray per light (raytrace.shadows; `samples` rays for an area light), then, while
 //    depth < raytrace.depth, a mirror ray (kr > 0) and a refracted ray (kt > 0), with the
-//    same cpu::leaveSurface offsets, cpu::mirrorDirection / cpu::refractDirection and Schlick
+//    same leaveSurface offsets, mirrorDirection / refractDirection and Schlick
 //    split as the renderer. The rays are stored, by kind, in pixel order.
 //    Exact for point lights; for area lights the count is exact but the jitter of the disc
 //    samples is this program's own (the renderer's generator is private to it).
@@ -40,9 +40,9 @@
 #include <vector>
 
 #include "cpu/embree_scene.h"
-#include "cpu/optics.h"
 #include "illum/cpu/render.h"
 #include "illum/io/scene_files.h"
+#include "illum/optics.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
 
@@ -96,7 +96,7 @@ class TreeBuilder {
     if (cosAxis <= 0.0f) return;  // the renderer traces nothing there either
     const float tnear = cam.near / cosAxis, tfar = cam.far / cosAxis;
     out.primary.push_back({ray.origin, ray.direction, tnear, tfar});
-    illum::cpu::SurfaceHit hit;
+    illum::SurfaceHit hit;
     if (embree_.intersect(ray, tnear, tfar, hit)) shade(ray, hit, 0, out, rng);
   }
 
@@ -110,7 +110,7 @@ class TreeBuilder {
     const float inf = std::numeric_limits<float>::infinity();
     kind.push_back({ray.origin, ray.direction, 0.0f, inf});
     out.maxDepth = std::max(out.maxDepth, depth);
-    illum::cpu::SurfaceHit hit;
+    illum::SurfaceHit hit;
     if (embree_.intersect(ray, 0.0f, inf, hit)) shade(ray, hit, depth, out, rng);
   }
 
@@ -141,7 +141,7 @@ class TreeBuilder {
           const float r = L.radius * std::sqrt(u), phi = 6.2831853f * std::min(v, 0.999999f);
           target += r * (std::cos(phi) * a + std::sin(phi) * b);
         }
-        const glm::vec3 o = illum::cpu::leaveSurface(P, Ng, target - P);
+        const glm::vec3 o = illum::leaveSurface(P, Ng, target - P);
         const glm::vec3 d = target - o;
         const float len = glm::length(d);
         if (len <= 0.0f) continue;
@@ -150,7 +150,7 @@ class TreeBuilder {
     }
   }
 
-  void shade(const Ray& ray, const illum::cpu::SurfaceHit& hit, int depth, RaySet& out,
+  void shade(const Ray& ray, const illum::SurfaceHit& hit, int depth, RaySet& out,
              std::mt19937& rng) const {
     if (!whitted_) return;
     const illum::Material& m = scene_.objects[hit.object].material;
@@ -160,22 +160,22 @@ class TreeBuilder {
       shadowRays(hit.position, hit.geometricNormal, N, out, rng);
     if (depth >= scene_.raytrace.depth || (m.reflection <= 0.0f && m.transparency <= 0.0f)) return;
     const glm::vec3 d = ray.direction;
-    const glm::vec3 mirror = illum::cpu::mirrorDirection(d, N);
+    const glm::vec3 mirror = illum::mirrorDirection(d, N);
     const bool entering = glm::dot(hit.geometricNormal, d) < 0.0f;
     const float nFrom = entering ? 1.0f : m.ior, nTo = entering ? m.ior : 1.0f;
     glm::vec3 refracted = mirror;
-    const bool tir = !illum::cpu::refractDirection(d, N, nFrom / nTo, refracted);
+    const bool tir = !illum::refractDirection(d, N, nFrom / nTo, refracted);
     float kr = m.reflection, kt = m.transparency;
     if (m.fresnel && kt > 0.0f) {
-      const float R = tir ? 1.0f : illum::cpu::schlick(d, N, nFrom, nTo);
+      const float R = tir ? 1.0f : illum::schlick(d, N, nFrom, nTo);
       kr += kt * R;
       kt *= 1.0f - R;
     }
     if (kr > 0.0f)
-      trace(Ray{illum::cpu::leaveSurface(hit.position, hit.geometricNormal, mirror), mirror},
-            depth + 1, out, out.mirror, rng);
+      trace(Ray{illum::leaveSurface(hit.position, hit.geometricNormal, mirror), mirror}, depth + 1,
+            out, out.mirror, rng);
     if (kt > 0.0f)
-      trace(Ray{illum::cpu::leaveSurface(hit.position, hit.geometricNormal, refracted), refracted},
+      trace(Ray{illum::leaveSurface(hit.position, hit.geometricNormal, refracted), refracted},
             depth + 1, out, out.refracted, rng);
   }
 };

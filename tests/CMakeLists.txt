@@ -12,11 +12,11 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(illum_tests
-  core/camera_test.cpp core/decimal_test.cpp core/image_test.cpp core/interaction_test.cpp core/json_value_test.cpp core/log_test.cpp
+  core/bvh_scene_test.cpp core/camera_test.cpp core/decimal_test.cpp core/image_test.cpp core/interaction_test.cpp core/json_value_test.cpp core/log_test.cpp
   core/numeric_range_test.cpp core/picker_test.cpp core/scene_file_test.cpp core/shading_test.cpp
   io/mesh_file_test.cpp io/output_file_test.cpp io/texture_read_test.cpp
-  cpu/figures_test.cpp cpu/overlay_clip_test.cpp cpu/picker_parity_test.cpp cpu/raytrace_test.cpp
-  cpu/reference_test.cpp
+  cpu/figures_test.cpp cpu/overlay_clip_test.cpp cpu/picker_parity_test.cpp
+  cpu/portable_tracer_test.cpp cpu/raytrace_test.cpp cpu/reference_test.cpp
   cpu/render_test.cpp cpu/robust_render_test.cpp cpu/texture_test.cpp
   gl/mesh_topology_test.cpp gl/screen_culling_test.cpp)
 add_executable(illum_gl_tests gl/frame_memory_test.cpp gl/gl_parity_test.cpp)

@@ -26,7 +26,7 @@ TEST_P(PickerParity, SameHitsAsEmbree) {
     for (int x = 0; x < w; ++x) {
       const Ray ray = cam.pixelRay(x, y, w, h);
       const float cosAxis = glm::dot(ray.direction, cam.forward());
-      cpu::SurfaceHit e;
+      SurfaceHit e;
       const bool eh = embree.intersect(ray, cam.near / cosAxis, cam.far / cosAxis, e);
       const auto p = picker.pick(cam, ray);
       ASSERT_EQ(eh, p.has_value()) << "pixel " << x << "," << y;

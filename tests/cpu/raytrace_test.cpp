@@ -9,8 +9,8 @@
 #include <random>
 
 #include "cpu/embree_scene.h"
-#include "cpu/optics.h"
 #include "illum/cpu/render.h"
+#include "illum/optics.h"
 #include "illum/primitives.h"
 #include "illum/transform.h"
 
@@ -78,8 +78,8 @@ TEST(Raytrace, GlassSlabKeepsARayParallelToItself) {
     const float a = glm::radians(deg);
     const glm::vec3 d(std::sin(a), 0.0f, -std::cos(a));
     glm::vec3 inside, out;
-    ASSERT_TRUE(cpu::refractDirection(d, n, 1.0f / 1.5f, inside));
-    ASSERT_TRUE(cpu::refractDirection(inside, n, 1.5f, out));  // the lower face, normal facing up
+    ASSERT_TRUE(refractDirection(d, n, 1.0f / 1.5f, inside));
+    ASSERT_TRUE(refractDirection(inside, n, 1.5f, out));  // the lower face, normal facing up
     EXPECT_NEAR(glm::length(out - d), 0.0f, 1e-5f) << deg;
     EXPECT_NEAR(std::sin(std::acos(-inside.z)), std::sin(a) / 1.5f, 1e-5f);  // Snell
   }
@@ -91,14 +91,14 @@ TEST(Raytrace, GlassSlabKeepsARayParallelToItself) {
   const cpu::EmbreeScene embree(s);
   const glm::vec3 d = glm::normalize(glm::vec3(0.6f, 0.1f, -1.0f));
   Ray ray{glm::vec3(0.0f, 0.0f, 3.0f), d};
-  cpu::SurfaceHit h1, h2;
+  SurfaceHit h1, h2;
   ASSERT_TRUE(embree.intersect(ray, 0.0f, 100.0f, h1));
   glm::vec3 t1, t2;
-  ASSERT_TRUE(cpu::refractDirection(d, h1.geometricNormal, 1.0f / 1.5f, t1));
-  ASSERT_TRUE(embree.intersect(Ray{cpu::leaveSurface(h1.position, h1.geometricNormal, t1), t1},
-                               0.0f, 100.0f, h2));
+  ASSERT_TRUE(refractDirection(d, h1.geometricNormal, 1.0f / 1.5f, t1));
+  ASSERT_TRUE(embree.intersect(Ray{leaveSurface(h1.position, h1.geometricNormal, t1), t1}, 0.0f,
+                               100.0f, h2));
   EXPECT_NEAR(h2.position.z, -0.1f, 1e-5f);  // the lower face, not the upper one again
-  ASSERT_TRUE(cpu::refractDirection(t1, -h2.geometricNormal, 1.5f, t2));
+  ASSERT_TRUE(refractDirection(t1, -h2.geometricNormal, 1.5f, t2));
   EXPECT_NEAR(glm::length(t2 - d), 0.0f, 1e-5f);
 }
 
@@ -108,15 +108,15 @@ TEST(Raytrace, TotalInternalReflectionBeyondTheCriticalAngle) {
   glm::vec3 t;
   for (float a : {critical - 0.01f, critical - 0.2f}) {
     const glm::vec3 d(std::sin(a), 0.0f, -std::cos(a));
-    EXPECT_TRUE(cpu::refractDirection(d, n, 1.5f, t)) << a;
+    EXPECT_TRUE(refractDirection(d, n, 1.5f, t)) << a;
   }
   for (float a : {critical + 0.01f, critical + 0.3f}) {
     const glm::vec3 d(std::sin(a), 0.0f, -std::cos(a));
-    EXPECT_FALSE(cpu::refractDirection(d, n, 1.5f, t)) << a;
-    EXPECT_FLOAT_EQ(cpu::schlick(d, n, 1.5f, 1.0f), 1.0f);
+    EXPECT_FALSE(refractDirection(d, n, 1.5f, t)) << a;
+    EXPECT_FLOAT_EQ(schlick(d, n, 1.5f, 1.0f), 1.0f);
   }
   // Schlick at normal incidence: R0 = ((1 − 1.5)/(1 + 1.5))² = 0.04.
-  EXPECT_NEAR(cpu::schlick(glm::vec3(0, 0, -1), n, 1.0f, 1.5f), 0.04f, 1e-6f);
+  EXPECT_NEAR(schlick(glm::vec3(0, 0, -1), n, 1.0f, 1.5f), 0.04f, 1e-6f);
 }
 
 TEST(Raytrace, WithTheEffectsOffTheImageIsTheFirstRenderersImage) {
@@ -157,21 +157,21 @@ TEST(Raytrace, RaysLeavingASphereNeverMeetItAgainAtAnyScale) {
       const glm::vec3 from =
           c + 5.0f * scale *
                   glm::normalize(target - c + 0.3f * scale * glm::vec3(u(rng), u(rng), u(rng)));
-      cpu::SurfaceHit h;
+      SurfaceHit h;
       if (!embree.intersect(Ray{from, glm::normalize(target - from)}, 0.0f, 1e30f, h)) continue;
       glm::vec3 tangent =
           glm::normalize(glm::cross(h.geometricNormal, glm::vec3(u(rng), u(rng), u(rng))));
       const float lift = k % 2 ? 1e-4f : 0.3f * (u(rng) + 1.0f);
       const glm::vec3 out = glm::normalize(tangent + lift * h.geometricNormal);
       grazing += lift < 1e-3f;
-      cpu::SurfaceHit again;
-      EXPECT_FALSE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, out), out},
+      SurfaceHit again;
+      EXPECT_FALSE(embree.intersect(Ray{leaveSurface(h.position, h.geometricNormal, out), out},
                                     0.0f, 1e30f, again))
           << "scale " << scale << " sample " << k;
       // Into the sphere: the next hit is the far side, not the same point.
       const glm::vec3 in = -h.geometricNormal;
-      ASSERT_TRUE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, in), in},
-                                   0.0f, 1e30f, again));
+      ASSERT_TRUE(embree.intersect(Ray{leaveSurface(h.position, h.geometricNormal, in), in}, 0.0f,
+                                   1e30f, again));
       EXPECT_NEAR(again.t, 2.0f * scale, 1e-3f * scale);
     }
     EXPECT_GT(grazing, 500);
@@ -196,15 +196,15 @@ TEST(Raytrace, RaysLeavingATriangleNeverMeetItAgain) {
                     glm::vec4(1.8f * u(rng) - 0.9f, 1.8f * u(rng) - 0.9f, 0.0f, 1.0f));
       const glm::vec3 from =
           p0 + scale * (n + 0.5f * glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f));
-      cpu::SurfaceHit h;
+      SurfaceHit h;
       if (!embree.intersect(Ray{from, glm::normalize(p0 - from)}, 0.0f, 1e30f, h)) continue;
       // Leave almost in the plane, on the side the ray came from.
       const glm::vec3 along =
           glm::normalize(glm::cross(n, glm::vec3(u(rng), u(rng), u(rng)) - 0.5f));
       const float side = glm::dot(from - centre, n) > 0.0f ? 1.0f : -1.0f;
       const glm::vec3 out = glm::normalize(along + side * 1e-4f * n);
-      cpu::SurfaceHit again;
-      EXPECT_FALSE(embree.intersect(Ray{cpu::leaveSurface(h.position, h.geometricNormal, out), out},
+      SurfaceHit again;
+      EXPECT_FALSE(embree.intersect(Ray{leaveSurface(h.position, h.geometricNormal, out), out},
                                     0.0f, 1e30f, again))
           << "scale " << scale << " sample " << k;
     }

@@ -70,7 +70,7 @@ TEST(Texture, SphereUvAndTangentFollowMakeSphere) {
   Scene s;
   s.objects.push_back(Object::sphere(glm::vec3(0.0f), 2.0f, Material()));
   const cpu::EmbreeScene e(s);
-  cpu::SurfaceHit h;
+  SurfaceHit h;
   ASSERT_TRUE(e.intersect(Ray{{10, 0, 0}, {-1, 0, 0}}, 0.0f, 100.0f, h));  // meets (2,0,0)
   EXPECT_NEAR(h.uv.x, 0.0f, 1e-6f);
   EXPECT_NEAR(h.uv.y, 0.5f, 1e-6f);
@@ -86,7 +86,7 @@ TEST(Texture, SphereUvAndTangentFollowMakeSphere) {
   const cpu::EmbreeScene em(m);
   ASSERT_TRUE(
       em.intersect(Ray{{10, 3, 1}, glm::normalize(glm::vec3(-10, -3, -1))}, 0.0f, 100.0f, h));
-  cpu::SurfaceHit he;
+  SurfaceHit he;
   ASSERT_TRUE(
       e.intersect(Ray{{10, 3, 1}, glm::normalize(glm::vec3(-10, -3, -1))}, 0.0f, 100.0f, he));
   EXPECT_NEAR(h.uv.x, he.uv.x, 2e-3f);

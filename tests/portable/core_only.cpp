@@ -1,5 +1,6 @@
 // A program on illum's portable core alone: parses a scene from text, checks a located error,
-// and lights one point with the course model, against the value computed by hand.
+// and lights one point with the course model, against the value computed by hand, directly
+// and through the tracer on the portable BVH.
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
@@ -7,6 +8,7 @@
 
 #include "illum/error.h"
 #include "illum/model.h"
+#include "illum/portable_render.h"
 #include "illum/scene_file.h"
 
 int main() {
@@ -29,6 +31,14 @@ int main() {
   if (glm::length(c - expect) > 1e-5f) {
     std::printf("shade gave (%g %g %g), expected (%g %g %g)\n", c.x, c.y, c.z, expect.x, expect.y,
                 expect.z);
+    return 1;
+  }
+  // The same point through the CPU renderer's tracer on the portable BVH: the centre pixel of
+  // a 9x7 picture sees (0,0,1); a corner sees the background.
+  const Image traced = renderPortable(s, RenderOptions(9, 7));
+  if (glm::length(traced.at(4, 3) - expect) > 1e-5f || glm::length(traced.at(0, 0)) != 0.0f) {
+    std::printf("traced (%g %g %g), expected (%g %g %g)\n", traced.at(4, 3).x, traced.at(4, 3).y,
+                traced.at(4, 3).z, expect.x, expect.y, expect.z);
     return 1;
   }
   try {

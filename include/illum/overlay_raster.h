@@ -10,7 +10,7 @@
 #include "illum/image.h"
 #include "illum/overlay.h"
 
-namespace illum::cpu {
+namespace illum {
 
 /// `depth[j*W+i]` is the eye-space depth of pixel (i,j)'s surface (infinity for none). When
 /// the renderer works in bands, `img` and `depth` hold rows [y0, y0 + img.height) of a picture
@@ -18,4 +18,4 @@ namespace illum::cpu {
 void rasterizeOverlay(Image& img, const std::vector<float>& depth, const Camera& camera,
                       const OverlayGeometry& overlay, int pictureHeight = -1, int y0 = 0);
 
-}  // namespace illum::cpu
+}  // namespace illum

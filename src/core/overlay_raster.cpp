@@ -1,4 +1,6 @@
-#include "overlay_raster.h"
+// Overlays rasterised into traced pictures (illum/overlay_raster.h).
+
+#include "illum/overlay_raster.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +18,7 @@
 // the clipped double projection is. Pixel loops only visit the image, and a float becomes an
 // int only once clamped to it.
 
-namespace illum::cpu {
+namespace illum {
 namespace {
 
 // How far outside the image (in pixels) the side planes of the clipping frustum lie, a guard
@@ -283,4 +285,4 @@ void rasterizeOverlay(Image& img, const std::vector<float>& depth, const Camera&
   for (const OverlayVertex& pt : o.points) drawPoint(img, depth, o, rows, fv, cv, pt);
 }
 
-}  // namespace illum::cpu
+}  // namespace illum

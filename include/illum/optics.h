@@ -1,13 +1,14 @@
 #pragma once
-// Geometric optics of the ray tracer: mirror and refracted directions (Snell's law, total
-// internal reflection), Schlick's Fresnel approximation, and leaving a surface robustly.
+// Geometric optics of the ray tracer (docs/model.md §5, docs/raytracing.md): mirror and
+// refracted directions (Snell's law, total internal reflection), Schlick's Fresnel
+// approximation, and leaving a surface robustly. Shared by every intersection backend.
 
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
 
-namespace illum::cpu {
+namespace illum {
 
 /// Mirror direction of the incoming unit direction d about the unit normal N.
 inline glm::vec3 mirrorDirection(glm::vec3 d, glm::vec3 N) { return d - 2.0f * glm::dot(d, N) * N; }
@@ -47,4 +48,4 @@ inline glm::vec3 leaveSurface(glm::vec3 P, glm::vec3 Ng, glm::vec3 dir) {
   return P + (glm::dot(dir, Ng) >= 0.0f ? eps : -eps) * Ng;
 }
 
-}  // namespace illum::cpu
+}  // namespace illum
