@@ -34,7 +34,7 @@ illum_program(gl_bench)
 
 # embree_raw: replays illum's Whitted ray tree on a scene, times Embree's traversal alone on
 # those rays and the whole illum::render, and prints both rates (docs/performance.md, "Ray
-# tracing"). Uses the private headers src/cpu/embree_scene.h and src/cpu/optics.h.
+# tracing"). Uses the private header src/cpu/embree_scene.h and the core's illum/optics.h.
 # bench/compare_povray_rt.sh BUILD_DIR runs it beside the POV-Ray comparison.
 add_executable(embree_raw embree_raw.cpp)
 target_include_directories(embree_raw PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -22,6 +22,7 @@ add_executable(illum_web
   src/page.cpp         # the page's entry points: start, load a scene, draw, the controls
   src/page_state.cpp   # what the page holds: camera coordinates, probe, the state as JSON
   src/page_input.cpp   # keys, mouse and touch through the viewer's rows of the one table
+  src/page_raytrace.cpp  # the ray-traced view: the CPU renderer's tracer on the portable BVH
   src/present.cpp      # the frame onto the canvas: a float target, rounded as to8bit on the GPU
   src/assets.cpp       # the files a scene names, from the module's file system
   src/obj_reader.cpp   # OBJ meshes as the desktop's assimp reads them
@@ -41,7 +42,7 @@ target_link_options(illum_web PRIVATE
   # SINGLE_FILE: the wasm inside illum.js, so that a page opened from disk can load it.
   -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=0 -sSINGLE_FILE=1
   "-sEXPORTED_FUNCTIONS=_illum_start,_illum_load,_illum_set_view,_illum_set_decompose,\
-_illum_draw,_illum_error,_illum_state,_illum_set_material,_illum_set_light,_illum_set_camera,\
+_illum_draw,_illum_draw_traced,_illum_error,_illum_state,_illum_set_material,_illum_set_light,_illum_set_camera,\
 _illum_set_background,_illum_select,_illum_probe,_illum_key,_illum_char,_illum_pointer,\
 _illum_wheel,_illum_tick,_illum_help,_illum_falloff,_illum_finish,_illum_set_present,\
 _illum_asset_paths,_malloc,_free"
