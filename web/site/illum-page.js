@@ -45,9 +45,19 @@
     status.textContent = text;
     status.className = isError ? 'error' : '';
   }
+  let errorShown = false, sceneName = '';
   function fail(message) {
     window.illumError = message;
+    errorShown = true;
     showStatus(message, true);
+  }
+  // The scene's name and size, and what the OpenGL renderer leaves out of it, if anything.
+  function showSceneStatus() {
+    if (errorShown || !state) return;
+    const notes = !state.omissions.length ? '' : traced()
+      ? '\nray traced by the CPU renderer\'s tracer (OpenGL would leave out: ' + state.omissions.join('; ') + ')'
+      : '\n' + state.omissions.join('\n') + ' (renderer: ray traced draws them)';
+    showStatus(sceneName + ' (' + width + 'x' + height + ')' + notes, false);
   }
   const refresh = () => { state = JSON.parse(str('illum_state')); };
 
@@ -55,9 +65,15 @@
   const illum = { lastFrameMs: 0, frames: 0 };
   window.illum = illum;
   // One frame, complete on the canvas when it returns (for tests and timings).
+  // renderer=gl (WebGL2), cpu (the CPU renderer's tracer: shadows, mirrors, textures, ...), or
+  // auto (default): the tracer for the scenes that need it (those the GL renderer notes it
+  // leaves something out of), WebGL2 for the others.
+  let renderer = params.get('renderer') || 'auto';
+  const traced = () => renderer === 'cpu' || (renderer === 'auto' && state && state.omissions.length > 0);
+  const drawCall = () => (traced() ? 'illum_draw_traced' : 'illum_draw');
   illum.draw = function () {
     const t0 = performance.now();
-    const rc = num('illum_draw');
+    const rc = num(drawCall());
     num('illum_finish');
     illum.lastFrameMs = performance.now() - t0;
     if (rc !== 0) throw new Error(moduleError());
@@ -65,7 +81,7 @@
   };
   // A frame for the screen: the browser shows it when the GPU is done.
   function drawFrame() {
-    if (num('illum_draw') !== 0) throw new Error(moduleError());
+    if (num(drawCall()) !== 0) throw new Error(moduleError());
     illum.frames++;
   }
   illum.state = () => (refresh(), JSON.parse(JSON.stringify(state)));
@@ -115,6 +131,7 @@
     put('illum-diffuse', (s.components & 2) !== 0);
     put('illum-specular', (s.components & 4) !== 0);
     put('illum-shading', s.shading);
+    put('illum-renderer', renderer);
     put('illum-decompose', s.decompose);
     put('illum-axes', s.axes);
     put('illum-mouse-light', s.mouseMovesLight);
@@ -145,6 +162,7 @@
     ['x', 'y', 'z'].forEach((a, i) => put('illum-target-' + a, round(s.camera.target[i])));
     showProbe();
     updateShareLink();
+    showSceneStatus();
   }
 
   // ---- The falloff plot: values from the module (the shaders' own functions). ----
@@ -211,6 +229,7 @@
     if (s.model !== s.sceneModel) q.set('model', s.model);
     if (s.components !== 7) q.set('components', componentNames(s.components));
     if (s.shading !== 'per-pixel') q.set('shading', s.shading);
+    if (renderer !== 'auto') q.set('renderer', renderer);
     if (s.decompose) q.set('view', 'decompose');
     const c = s.camera, c0 = loaded.camera;
     if (JSON.stringify([c.theta, c.phi, c.dist, c.target]) !== JSON.stringify([c0.theta, c0.phi, c0.dist, c0.target]))
@@ -287,9 +306,9 @@
     window.illumError = undefined;
     refresh();
     loaded = JSON.parse(JSON.stringify(state));
-    // What the OpenGL renderer leaves out of this scene, said under the canvas.
-    const notes = state.omissions.length ? '\n' + state.omissions.join('\n') : '';
-    showStatus(name + ' (' + width + 'x' + height + ')' + notes, false);
+    sceneName = name;
+    errorShown = false;
+    showSceneStatus();
   }
   async function loadUrl(url) {
     const text = await fetchScene(url);
@@ -350,6 +369,7 @@
       if (e.dataTransfer && e.dataTransfer.files.length) guardedLoad(() => loadFiles(e.dataTransfer.files));
     });
     onChange(['illum-model', 'illum-ambient', 'illum-diffuse', 'illum-specular', 'illum-shading'], change(setView));
+    onChange(['illum-renderer'], change(() => { renderer = $('illum-renderer').value; }));
     onChange(['illum-decompose'], change(() => {
       num('illum_set_decompose', ['number'], [$('illum-decompose').checked ? 1 : 0]);
       sizeCanvas($('illum-decompose').checked);
@@ -522,6 +542,7 @@
     if (params.has('present') && !/^(cpu|gpu)$/.test(params.get('present')))
       return fail('present: expected "cpu" or "gpu", got "' + params.get('present') + '"');
     num('illum_set_present', ['number'], [params.get('present') === 'cpu' ? 1 : 0]);
+    if (!/^(auto|gl|cpu)$/.test(renderer)) return fail('renderer: expected "auto", "gl" or "cpu", got "' + renderer + '"');
     if (params.get('view') === 'decompose') num('illum_set_decompose', ['number'], [1]);
     else if (params.has('view')) return fail('view: expected "decompose", got "' + params.get('view') + '"');
     refresh();
