@@ -12,7 +12,7 @@ namespace illum {
 
 /// An axis-aligned box.
 struct Box {
-  glm::vec3 lo, hi;
+  glm::vec3 lo, hi;  ///< the corners, lo <= hi
 };
 
 /// A binary tree of boxes over primitives 0..n−1, each leaf holding a range of `order`.
@@ -21,16 +21,17 @@ class Bvh {
   /// One node: a leaf holds order[first, first + count); an inner node (count 0) has its
   /// first child right after it and its second at `first`, split along `axis`.
   struct Node {
-    glm::vec3 lo;
-    std::uint32_t first;
+    glm::vec3 lo;         ///< the box of everything below
+    std::uint32_t first;  ///< a leaf's first index into order(), an inner node's second child
     glm::vec3 hi;
-    std::uint16_t count;
-    std::uint16_t axis;
+    std::uint16_t count;  ///< primitives of a leaf (0: an inner node)
+    std::uint16_t axis;   ///< an inner node's split axis
   };
 
   /// The deepest a tree gets (the traversal's stack holds this many nodes).
   static constexpr int kMaxDepth = 96;
 
+  /// An empty tree.
   Bvh() = default;
   /// Builds the tree over the primitives' boxes (binned SAH, at most 4 primitives a leaf where
   /// a split helps; boxes must be finite). An empty list gives an empty tree.
@@ -48,8 +49,8 @@ class Bvh {
 
 /// A ray prepared for box tests: origin, 1/direction and the direction's signs.
 struct BoxRay {
-  glm::vec3 origin, invDir;
-  int negative[3];  ///< 1 where the direction is negative (the box's far side comes first)
+  glm::vec3 origin, invDir;  ///< the ray's origin and 1/direction (±inf along a zero component)
+  int negative[3];           ///< 1 where the direction is negative (the box's far side comes first)
   /// From a ray origin and direction.
   BoxRay(glm::vec3 o, glm::vec3 d) : origin(o), invDir(1.0f / d.x, 1.0f / d.y, 1.0f / d.z) {
     for (int i = 0; i < 3; ++i) negative[i] = std::signbit(invDir[i]) ? 1 : 0;

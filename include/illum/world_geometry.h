@@ -52,8 +52,8 @@ struct SurfaceHit {
 /// The traceable surfaces of a scene in world space (objects that cannot be traced are left
 /// out: a sphere whose box is not finite, a mesh without triangles).
 struct WorldGeometry {
-  std::vector<SphereGeom> spheres;
-  std::vector<MeshGeom> meshes;
+  std::vector<SphereGeom> spheres;  ///< in the order of Scene::objects
+  std::vector<MeshGeom> meshes;     ///< in the order of Scene::objects
 };
 
 /// The scene's spheres and meshes in world space: positions by worldFromObject, normals by

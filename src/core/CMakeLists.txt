@@ -17,7 +17,7 @@ add_library(illum_core STATIC
   overlay.cpp         # lines, arrows and points drawn over a picture
   overlay_raster.cpp  # overlays rasterised into traced pictures, as OpenGL draws lines
   parallel.cpp        # illum::parallelFor
-  picker.cpp          # which surface point a ray meets (the viewer's probe)
+  picker.cpp          # which surface point a ray meets (the viewer's probe), on the BVH
   portable_render.cpp # the CPU renderer's pictures on the portable backend (the web page)
   primitives.cpp      # generated spheres, cubes, tori, planes...
   scene.cpp           # scenes: objects, lights, camera
