@@ -2,8 +2,9 @@
 // a bad one shows the command line's own located message (`illum render FILE` on the same
 // file, word for word, without its "illum: " prefix) in #illum-status (class "error") and in
 // window.illumError, and the last good scene stays drawn; a good one is drawn as `illum
-// render` draws it (>= 99 % of pixels within 3/255, the desktop GL renderer's tolerance).
-// The drop is a DataTransfer holding a File, dispatched as a 'drop' event on the canvas.
+// render` draws it (>= 99 % of pixels within 3/255, the desktop GL renderer's tolerance),
+// also with the mesh and image files it names dropped beside it. The drop is a DataTransfer
+// holding Files, dispatched as a 'drop' event on the canvas.
 //
 // Usage: node drop.mjs SOURCE_DIR ILLUM SITE SCRATCH_DIR
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -37,13 +38,15 @@ await run('drop', async (t) => {
     const s = document.getElementById('illum-status');
     return { text: s.textContent, error: s.classList.contains('error'), illumError: window.illumError ?? null };
   });
-  // drop(NAME, TEXT): a File in a DataTransfer, dropped on the canvas (dragenter, dragover, drop).
-  const drop = async (name, text) => {
-    const dt = await page.evaluateHandle(([n, s]) => {
+  // drop(NAME, TEXT, MORE): a File in a DataTransfer, with the files MORE ([name, Buffer]...)
+  // beside it, dropped on the canvas (dragenter, dragover, drop).
+  const drop = async (name, text, more = []) => {
+    const files = [[name, Buffer.from(text).toString('base64')], ...more.map(([n, b]) => [n, b.toString('base64')])];
+    const dt = await page.evaluateHandle((list) => {
       const d = new DataTransfer();
-      d.items.add(new File([s], n, { type: 'application/json' }));
+      for (const [n, b64] of list) d.items.add(new File([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], n));
       return d;
-    }, [name, text]);
+    }, files);
     for (const type of ['dragenter', 'dragover', 'drop']) await page.dispatchEvent('#illum-canvas', type, { dataTransfer: dt });
     await dt.dispose();
   };
@@ -84,6 +87,36 @@ await run('drop', async (t) => {
   const s = await status();
   t.ok('dropped two-lights.json: no error shown', !s.error && !s.illumError, JSON.stringify(s));
 
+  // A scene dropped with the mesh and image files it names (tests/web/data/mesh-scene.json:
+  // two OBJ files and a PNG): drawn as `illum render --renderer gl` draws it (the GL renderer
+  // draws the texture's plain colour, as the page does).
+  const data = join(t.src, 'tests', 'web', 'data');
+  const meshScene = readFileSync(join(data, 'mesh-scene.json'), 'utf8');
+  const named = ['torus.obj', 'cube.obj', 'materials.mtl', 'checker.png'].map((n) => [n, readFileSync(join(data, n))]);
+  await drop('mesh-scene.json', meshScene, named);
+  await page.waitForFunction(() => /^mesh-scene\.json/.test(document.getElementById('illum-status').textContent), null, { timeout: 10000 }).catch(() => {});
+  await t.settle(page);
+  const glFile = join(t.scratch, 'mesh-scene.gl.png');
+  t.render('test-data/mesh-scene.json', W, H, ['-q', '--renderer', 'gl'], glFile);
+  c = compare(await t.canvas(page), readPng(glFile));
+  t.ok('dropped mesh-scene.json with its OBJ and PNG files: drawn as illum render --renderer gl draws it', c && c.within >= 0.99,
+       `${describe(c)}; status "${(await status()).text}"`);
+
+  // The same scene dropped alone: its mesh is not there, and the message is the command
+  // line's for the scene without its files.
+  const alone = join(dir, 'alone');
+  mkdirSync(alone, { recursive: true });
+  writeFileSync(join(alone, 'mesh-scene.json'), meshScene);
+  const wantAlone = t.illum(['render', 'mesh-scene.json', '-o', 'never.png', '-q'], alone).stderr.trim().replace(/^illum: /, '');
+  const shown = await t.canvas(page);
+  await drop('mesh-scene.json', meshScene);
+  await page.waitForFunction((w) => window.illumError === w, wantAlone, { timeout: 10000 }).catch(() => {});
+  const sa = await status();
+  t.ok('dropped mesh-scene.json alone: the command line\'s message for its missing mesh', sa.illumError === wantAlone && sa.error,
+       `page "${sa.illumError}", illum render "${wantAlone}"`);
+  c = compare(await t.canvas(page), shown);
+  t.ok('dropped mesh-scene.json alone: the last good scene stays drawn', c && c.identical === 1, describe(c));
+
   // The file input: a bad file refused the same way, the dropped good scene staying.
   if (await t.controls(page, 'file input', ['illum-file'])) {
     const after = await t.canvas(page);
@@ -98,5 +131,12 @@ await run('drop', async (t) => {
     await t.settle(page);
     c = compare(await t.canvas(page), after);
     t.ok('#illum-file bad-range.json: the last good scene stays drawn', c && c.identical === 1, describe(c));
+    // Several files opened at once: the scene and the files it names.
+    await page.locator('#illum-file').setInputFiles(['mesh-scene.json', ...named.map(([n]) => n)].map((n) => join(data, n)));
+    await page.waitForFunction(() => !window.illumError, null, { timeout: 10000 }).catch(() => {});
+    await t.settle(page);
+    c = compare(await t.canvas(page), readPng(glFile));
+    t.ok('#illum-file mesh-scene.json with its files: drawn as illum render --renderer gl draws it', c && c.within >= 0.99,
+         `${describe(c)}; status "${(await status()).text}"`);
   }
 });

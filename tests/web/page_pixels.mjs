@@ -1,8 +1,10 @@
 // The page draws the pixels the command line draws (issue 13 item 4): every scene of scenes/
-// at 160x120 and 400x300, the four models, the components and per-vertex shading, loaded
-// through the page's URL contract (docs/web.md) in headless chromium, the canvas read back as
-// a PNG and compared with `illum render` (the CPU renderer, the reference) and `illum render
-// --renderer gl` (the desktop OpenGL renderer, whose code and shaders the page runs).
+// (and tests/web/data/mesh-scene.json: OBJ meshes, an image texture) at 160x120 and 400x300,
+// the four models, the components, per-vertex shading, both frame paths and the decomposition
+// view, loaded through the page's URL contract (docs/web.md) in headless chromium, the canvas
+// read back as a PNG and compared with `illum render` (the CPU renderer, the reference) and
+// `illum render --renderer gl` (the desktop OpenGL renderer, whose code and shaders the page
+// runs).
 //
 // The tolerance is the desktop GL renderer's (docs/model.md §7): at least 99 % of pixels
 // within 3/255. Where the GL renderer says it leaves something out of a scene (its "illum:
@@ -17,9 +19,6 @@ import { run } from './lib/harness.mjs';
 import { compare, crop, describe, readPng } from './lib/png.mjs';
 
 const MIN = 0.99;  // the desktop GL renderer's tolerance against the CPU picture
-// Scenes the page refuses as docs/web.md's "Not done yet" says (mesh files, image textures):
-// reported as a known gap, with the refusal's message checked, until the page reads them.
-const KNOWN_GAPS = [/: this program reads no image files$/, /: this program reads no mesh files$/];
 
 await run('page_pixels', async (t) => {
   const summary = [];
@@ -30,12 +29,8 @@ await run('page_pixels', async (t) => {
     const { page, ready, error, logs } = await t.open(`scene=${scene}&width=${w}&height=${h}${query}`);
     try {
       if (!ready) {
-        if (KNOWN_GAPS.some((re) => re.test(error))) {
-          t.note(name, `KNOWN GAP (docs/web.md, not done yet): the page refuses the scene: ${error}`);
-          summary.push([name, 'refused (known gap)', '', '']);
-        } else {
-          t.ok(name, false, `the page drew nothing: ${error}\n  ${logs.join('\n  ')}`);
-        }
+        t.ok(name, false, `the page drew nothing: ${error}\n  ${logs.join('\n  ')}`);
+        summary.push([name, 'refused', '', '']);
         return;
       }
       const web = await t.canvas(page);
@@ -66,9 +61,11 @@ await run('page_pixels', async (t) => {
     }
   }
 
-  const scenes = readdirSync(join(t.src, 'scenes')).filter((f) => f.endsWith('.json')).sort();
+  const scenes = readdirSync(join(t.src, 'scenes')).filter((f) => f.endsWith('.json')).sort().map((f) => `scenes/${f}`);
+  // And the tests' scene of OBJ meshes and an image texture (tests/web/data, served as test-data/).
+  scenes.push('test-data/mesh-scene.json');
   for (const [w, h] of [[160, 120], [400, 300]])
-    for (const f of scenes) await check(`${f.replace(/\.json$/, '')}@${w}x${h}`, `scenes/${f}`, '', [], w, h);
+    for (const f of scenes) await check(`${f.replace(/^.*\//, '').replace(/\.json$/, '')}@${w}x${h}`, f, '', [], w, h);
 
   // The four models (&model= as --model), on one sphere and on the scene of every shape.
   for (const scene of ['sphere', 'primitives'])
@@ -111,9 +108,11 @@ await run('page_pixels', async (t) => {
     }
   }
 
-  // Every file the pages asked the server for is in the site (a script the page names and
-  // the build does not copy is a 404 here; /favicon.ico is the browser's own asking).
-  const missing = [...new Set(t.notFound)].filter((p) => p !== '/favicon.ico');
+  // Every file of the site the pages asked the server for is there (a script the page names
+  // and the build does not copy is a 404 here). Not counted: /favicon.ico (the browser's own
+  // asking) and the tests' data (the page also asks for the .mtl named after an OBJ file, where
+  // assimp looks too: test-data/cube.mtl is not there, and the desktop does without it).
+  const missing = [...new Set(t.notFound)].filter((p) => p !== '/favicon.ico' && !p.startsWith('/test-data/'));
   t.ok('the site has every file the pages asked for', missing.length === 0, missing.length ? 'HTTP 404: ' + missing.join(', ') : '');
 
   console.log('\n| picture | within 3/255 of CPU | identical to CPU | within 3/255 of desktop GL |');
