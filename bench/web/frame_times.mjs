@@ -314,19 +314,21 @@ out.push(`browser: chromium ${results.chromium} headless, WebGL2 on ANGLE/SwiftS
 out.push(`native: ${results.nativeRenderer}; illum page frames by ${[...new Set(results.sizes.map((r) => r.illumMode))].join(', ')}${illumQuery ? ', page URL + &' + illumQuery : ''}`);
 out.push(`medians: ${frames * rounds} frames each (${rounds} alternating batches), ${loads} fresh loads each for the first frame`);
 out.push('');
-out.push('| scene | size | illum page frame | three.js frame | three.js / illum | three.js via a float target + present pass | native frame: draw | native: draw + readback + to8bit | page / native draw | page / native draw + readback | first frame (navigation → illumReady) | three.js first frame | `illum render --renderer gl` whole command | three.js triangles |');
-out.push('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
-for (const r of results.sizes)
-  out.push(`| ${r.scene} | ${r.width}x${r.height} | ${f2(r.illumFrameMs)} ms | ${f2(r.threeFrameMs)} ms | ${f2(r.threeFrameMs / r.illumFrameMs)} | ${f2(r.threeFloatFrameMs)} ms | ` +
-    `${f2(r.nativeDrawMs)} ms | ${f2(r.nativePageLikeMs)} ms | ${f2(r.illumFrameMs / r.nativeDrawMs)} | ${f2(r.illumFrameMs / r.nativePageLikeMs)} | ` +
-    `${Math.round(r.illumFirstFrameMs)} ms | ${Math.round(r.threeFirstFrameMs)} ms | ${Math.round(r.nativeCommandMs)} ms | ${r.threeTriangles} |`);
+out.push('Frame times (medians; ratios > 1: the first is slower):');
 out.push('');
-out.push('First frame of illum\'s page, medians, ms from navigation start: the module received (illum.js, and illum.wasm where it is a file of its own), WebAssembly runtime up (compiled, instantiated), first frame complete (illumReady); and wall time from page.goto to illumReady.');
-out.push('');
-out.push('| scene | size | module received | runtime up | first frame | wall, goto → illumReady |');
-out.push('|---|---|---:|---:|---:|---:|');
+out.push('| scene | size | illum page | three.js | illum / three.js | three.js via a float target + present pass | native: draw + readback + to8bit | native: draw | page / native draw + readback | page / native draw | three.js triangles |');
+out.push('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
 for (const r of results.sizes)
-  out.push(`| ${r.scene} | ${r.width}x${r.height} | ${Math.round(r.illumWasmMs)} | ${Math.round(r.illumRuntimeMs)} | ${Math.round(r.illumFirstFrameMs)} | ${Math.round(r.illumFirstFrameWallMs)} |`);
+  out.push(`| ${r.scene} | ${r.width}x${r.height} | ${f2(r.illumFrameMs)} ms | ${f2(r.threeFrameMs)} ms | ${f2(r.illumFrameMs / r.threeFrameMs)} | ${f2(r.threeFloatFrameMs)} ms | ` +
+    `${f2(r.nativePageLikeMs)} ms | ${f2(r.nativeDrawMs)} ms | ${f2(r.illumFrameMs / r.nativePageLikeMs)} | ${f2(r.illumFrameMs / r.nativeDrawMs)} | ${r.threeTriangles} |`);
+out.push('');
+out.push('First frame (medians of fresh loads; ms from navigation start): illum\'s module received (illum.js, and illum.wasm where it is a file of its own), its WebAssembly runtime up (compiled, instantiated), its first frame complete (illumReady), the wall time from page.goto to illumReady; three.js\'s first frame (threeReady); and the whole `illum render --renderer gl` command for one picture.');
+out.push('');
+out.push('| scene | size | module received | runtime up | illum first frame | wall, goto → illumReady | three.js first frame | `illum render --renderer gl` |');
+out.push('|---|---|---:|---:|---:|---:|---:|---:|');
+for (const r of results.sizes)
+  out.push(`| ${r.scene} | ${r.width}x${r.height} | ${Math.round(r.illumWasmMs)} | ${Math.round(r.illumRuntimeMs)} | ${Math.round(r.illumFirstFrameMs)} | ` +
+    `${Math.round(r.illumFirstFrameWallMs)} | ${Math.round(r.threeFirstFrameMs)} | ${Math.round(r.nativeCommandMs)} |`);
 out.push('');
 out.push('| file | bytes | gzip -9 |');
 out.push('|---|---:|---:|');
