@@ -118,6 +118,7 @@ if(ILLUM_WITH_GLFW)
   add_subdirectory(src/window)
   add_subdirectory(src/g3x)
 endif()
+add_subdirectory(python)  # the Python module, with ILLUM_WITH_PYTHON (python/CMakeLists.txt)
 
 set(ILLUM_FULL OFF)
 if(ILLUM_WITH_IO AND ILLUM_WITH_EMBREE AND ILLUM_WITH_GL AND ILLUM_WITH_GLFW)
