@@ -166,6 +166,28 @@ add_test(NAME web.assets_wasm_match_native
                  ${PROJECT_BINARY_DIR}/test-tmp/web-assets-wasm)
 set_tests_properties(web.assets_wasm_match_native PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# The Python module (python/, docs/python.md): each tests/python/test_<name>.py as the ctest
+# python.<name>, run by tests/python/run.py with the package of the build tree on PYTHONPATH and
+# the illum executable the arrays are compared with: render (the arrays equal illum render's
+# PNGs, no copy), errors (located as the command line's), probe (SPEC's formulas by hand),
+# interrupt (Ctrl-C, the GIL released), notebook (examples/python: the notebook under nbclient,
+# the scripts). Skipped (77) without the module (ILLUM_WITH_PYTHON), pytest or NumPy.
+foreach(name render errors probe interrupt notebook)
+  if(TARGET _illum)
+    add_test(NAME python.${name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run.py
+                     ${ILLUM_PYTHON_DIR} $<TARGET_FILE:illum> ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_BINARY_DIR}/test-tmp/python-${name} test_${name}.py)
+  else()
+    add_test(NAME python.${name}
+             COMMAND sh -c "echo 'SKIP: no Python module (ILLUM_WITH_PYTHON is OFF)'; exit 77")
+  endif()
+  set_tests_properties(python.${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endforeach()
+# render draws with the OpenGL renderer too (a GL context: ILLUM_GL_TEST_PROPERTIES).
+set_tests_properties(python.render PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
+set_tests_properties(python.render PROPERTIES TIMEOUT 600)
+
 # Every C/C++ source formatted by .clang-format (make format fixes it).
 add_test(NAME format.clang_format
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.sh ${PROJECT_SOURCE_DIR})
