@@ -9,14 +9,17 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 
-# Debian packages the project needs (build, tests, benchmarks, docs).
+# Debian packages the project needs (build, tests, benchmarks, docs). Not python3-ipywidgets:
+# Debian 12's 6.0 is older than its nbclient's widget protocol (docs/python.md).
 PACKAGES = cmake make g++ pkg-config python3 \
   libglm-dev libembree-dev libtbb-dev libassimp-dev libcli11-dev \
   libstb-dev zlib1g-dev libgtest-dev libbenchmark-dev fonts-dejavu-core \
   libepoxy-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri \
   libglfw3-dev libimgui-dev \
   xvfb xauth xdotool x11-utils assimp-testmodels povray hyperfine \
-  libglut-dev imagemagick time clang-format emscripten nodejs chromium
+  libglut-dev imagemagick time clang-format emscripten nodejs chromium \
+  python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest python3-matplotlib \
+  python3-nbformat python3-nbclient python3-ipykernel
 # npm for the web tests' node packages: Debian's nodejs has none (nodesource's brings its own).
 PACKAGES += $(if $(shell command -v npm 2>/dev/null),,npm)
 
