@@ -208,7 +208,7 @@
       'N        ' + v(p.normal),
     ];
     if (p.w) {
-      lines.push('light ' + p.light + ' w ' + v(p.w));
+      lines.push('w        ' + v(p.w) + '  (light ' + p.light + ')');
       lines.push('w_r      ' + v(p.wr));
       lines.push('-u       ' + v(p.toEye));
     }
