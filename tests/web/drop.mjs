@@ -88,18 +88,19 @@ await run('drop', async (t) => {
   t.ok('dropped two-lights.json: no error shown', !s.error && !s.illumError, JSON.stringify(s));
 
   // A scene dropped with the mesh and image files it names (tests/web/data/mesh-scene.json:
-  // two OBJ files and a PNG): drawn as `illum render --renderer gl` draws it (the GL renderer
-  // draws the texture's plain colour, as the page does).
+  // two OBJ files and a PNG): drawn as `illum render` draws it (the page's renderer=auto
+  // ray-traces it with the CPU renderer's tracer, since the GL renderer would leave out its
+  // texture).
   const data = join(t.src, 'tests', 'web', 'data');
   const meshScene = readFileSync(join(data, 'mesh-scene.json'), 'utf8');
   const named = ['torus.obj', 'cube.obj', 'materials.mtl', 'checker.png'].map((n) => [n, readFileSync(join(data, n))]);
   await drop('mesh-scene.json', meshScene, named);
   await page.waitForFunction(() => /^mesh-scene\.json/.test(document.getElementById('illum-status').textContent), null, { timeout: 10000 }).catch(() => {});
   await t.settle(page);
-  const glFile = join(t.scratch, 'mesh-scene.gl.png');
-  t.render('test-data/mesh-scene.json', W, H, ['-q', '--renderer', 'gl'], glFile);
-  c = compare(await t.canvas(page), readPng(glFile));
-  t.ok('dropped mesh-scene.json with its OBJ and PNG files: drawn as illum render --renderer gl draws it', c && c.within >= 0.99,
+  const meshFile = join(t.scratch, 'mesh-scene.cpu.png');
+  t.render('test-data/mesh-scene.json', W, H, ['-q'], meshFile);
+  c = compare(await t.canvas(page), readPng(meshFile));
+  t.ok('dropped mesh-scene.json with its OBJ and PNG files: drawn as illum render draws it', c && c.within >= 0.99,
        `${describe(c)}; status "${(await status()).text}"`);
 
   // The same scene dropped alone: its mesh is not there, and the message is the command
@@ -135,8 +136,8 @@ await run('drop', async (t) => {
     await page.locator('#illum-file').setInputFiles(['mesh-scene.json', ...named.map(([n]) => n)].map((n) => join(data, n)));
     await page.waitForFunction(() => !window.illumError, null, { timeout: 10000 }).catch(() => {});
     await t.settle(page);
-    c = compare(await t.canvas(page), readPng(glFile));
-    t.ok('#illum-file mesh-scene.json with its files: drawn as illum render --renderer gl draws it', c && c.within >= 0.99,
+    c = compare(await t.canvas(page), readPng(meshFile));
+    t.ok('#illum-file mesh-scene.json with its files: drawn as illum render draws it', c && c.within >= 0.99,
          `${describe(c)}; status "${(await status()).text}"`);
   }
 });

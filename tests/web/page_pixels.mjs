@@ -8,9 +8,11 @@
 //
 // The tolerance is the desktop GL renderer's (docs/model.md §7): at least 99 % of pixels
 // within 3/255. Where the GL renderer says it leaves something out of a scene (its "illum:
-// note: the OpenGL renderer ..." lines: shadows, mirrors, textures; gl::glOmissions), the
-// page, which runs the same renderer, is held to the desktop GL picture, and its fraction
-// against the CPU picture is reported, not asserted.
+// note: the OpenGL renderer ..." lines: shadows, mirrors, textures; gl::glOmissions), the two
+// pictures differ: the page is held to the picture of the renderer it runs there (by default,
+// renderer=auto, the CPU renderer's tracer; with &renderer=gl, WebGL2), and its fraction
+// against the other is reported, not asserted. Each scene is also drawn with &renderer=gl and
+// &renderer=cpu.
 //
 // Usage: node page_pixels.mjs SOURCE_DIR ILLUM SITE SCRATCH_DIR
 import { readdirSync } from 'node:fs';
@@ -22,10 +24,14 @@ const MIN = 0.99;  // the desktop GL renderer's tolerance against the CPU pictur
 
 await run('page_pixels', async (t) => {
   const summary = [];
-  // check(NAME, SCENE, QUERY, OPTIONS, W, H, CPU): the page at SCENE&QUERY against `illum
-  // render SCENE OPTIONS`; CPU: 'assert' | 'report' | 'none' (the CPU renderer has no such
-  // picture: per-vertex shading), 'auto' (assert unless the GL renderer notes an omission).
-  async function check(name, scene, query, options, w, h, cpu = 'auto') {
+  // check(NAME, SCENE, QUERY, OPTIONS, W, H, DRAWN): the page at SCENE&QUERY against `illum
+  // render SCENE OPTIONS` (CPU) and `... --renderer gl` (GL). DRAWN says how the page draws it:
+  // 'auto' (its default renderer=auto: the CPU renderer's tracer where the GL renderer notes
+  // an omission, WebGL2 elsewhere), 'gl' (&renderer=gl), 'traced' (&renderer=cpu), 'vertex'
+  // (per-vertex shading on WebGL2: the CPU renderer has no such picture). The page is held to
+  // the picture of the renderer it runs, and to both where they agree (no omission noted); the
+  // other fraction is reported.
+  async function check(name, scene, query, options, w, h, drawn = 'auto') {
     const { page, ready, error, logs } = await t.open(`scene=${scene}&width=${w}&height=${h}${query}`);
     try {
       if (!ready) {
@@ -37,25 +43,25 @@ await run('page_pixels', async (t) => {
       const glFile = join(t.scratch, `${name}.gl.png`), cpuFile = join(t.scratch, `${name}.cpu.png`);
       // Without -q: the GL renderer's notes on what it leaves out come on stderr.
       const gl = t.render(scene, w, h, ['--renderer', 'gl', ...options], glFile);
-      const omissions = gl.stderr.split('\n').filter((l) => l.startsWith('illum: note: the OpenGL renderer'));
-      const vsGl = compare(web, readPng(glFile));
-      t.ok(`${name} against illum render --renderer gl`, vsGl && vsGl.within >= MIN, describe(vsGl));
-      let vsCpu = null;
-      if (cpu !== 'none') {
-        // The CPU renderer shades per pixel only: --shading is the GL renderer's option.
-        const cpuOptions = options.filter((o, i) => o !== '--shading' && options[i - 1] !== '--shading');
-        t.render(scene, w, h, ['-q', ...cpuOptions], cpuFile);
-        vsCpu = compare(web, readPng(cpuFile));
-        if (cpu === 'assert' || (cpu === 'auto' && omissions.length === 0)) {
-          t.ok(`${name} against illum render (CPU)`, vsCpu && vsCpu.within >= MIN, describe(vsCpu));
-        } else {
-          const why = omissions.length ? omissions.map((l) => l.replace(/^illum: note: /, '')).join('; ')
-                                       : 'the CPU renderer has no such picture';
-          t.note(`${name} against illum render (CPU)`, `${describe(vsCpu)} (reported, not asserted: ${why})`);
-        }
-      }
-      summary.push([name, vsCpu ? (100 * vsCpu.within).toFixed(2) + ' %' : '—',
-                    vsCpu ? (100 * vsCpu.identical).toFixed(2) + ' %' : '—', (100 * vsGl.within).toFixed(2) + ' %']);
+      const omissions = gl.stderr.split('\n').filter((l) => l.startsWith('illum: note: the OpenGL renderer'))
+        .map((l) => l.replace(/^illum: note: /, ''));
+      // The CPU renderer shades per pixel only: --shading is the GL renderer's option.
+      const cpuOptions = options.filter((o, i) => o !== '--shading' && options[i - 1] !== '--shading');
+      t.render(scene, w, h, ['-q', ...cpuOptions], cpuFile);
+      const vsGl = compare(web, readPng(glFile)), vsCpu = compare(web, readPng(cpuFile));
+      const traced = drawn === 'traced' || (drawn === 'auto' && omissions.length > 0);
+      const why = omissions.length ? omissions.join('; ') : '';
+      // held(WHICH): the page must match that renderer's picture.
+      const heldCpu = traced || (drawn !== 'vertex' && omissions.length === 0);
+      const heldGl = !traced || omissions.length === 0;
+      const report = (label, c, held, reason) => {
+        if (held) t.ok(`${name} against ${label}`, c && c.within >= MIN, describe(c));
+        else t.note(`${name} against ${label}`, `${describe(c)} (reported, not asserted: ${reason})`);
+      };
+      report('illum render (CPU)', vsCpu, heldCpu, drawn === 'vertex' ? 'the CPU renderer shades per pixel only' : why);
+      report('illum render --renderer gl', vsGl, heldGl, `the page ray-traces this scene (${why})`);
+      summary.push([name + (traced ? ' (traced)' : ''), (100 * vsCpu.within).toFixed(2) + ' %', (100 * vsCpu.identical).toFixed(2) + ' %',
+                    (100 * vsGl.within).toFixed(2) + ' %']);
     } finally {
       if (!page.isClosed()) await page.close();
     }
@@ -64,8 +70,14 @@ await run('page_pixels', async (t) => {
   const scenes = readdirSync(join(t.src, 'scenes')).filter((f) => f.endsWith('.json')).sort().map((f) => `scenes/${f}`);
   // And the tests' scene of OBJ meshes and an image texture (tests/web/data, served as test-data/).
   scenes.push('test-data/mesh-scene.json');
+  const short = (f) => f.replace(/^.*\//, '').replace(/\.json$/, '');
   for (const [w, h] of [[160, 120], [400, 300]])
-    for (const f of scenes) await check(`${f.replace(/^.*\//, '').replace(/\.json$/, '')}@${w}x${h}`, f, '', [], w, h);
+    for (const f of scenes) await check(`${short(f)}@${w}x${h}`, f, '', [], w, h);
+  // Each renderer asked for by name: WebGL2 (&renderer=gl) and the tracer (&renderer=cpu).
+  for (const f of scenes) {
+    await check(`${short(f)}.renderer=gl`, f, '&renderer=gl', [], 160, 120, 'gl');
+    await check(`${short(f)}.renderer=cpu`, f, '&renderer=cpu', [], 160, 120, 'traced');
+  }
 
   // The four models (&model= as --model), on one sphere and on the scene of every shape.
   for (const scene of ['sphere', 'primitives'])
@@ -76,11 +88,11 @@ await run('page_pixels', async (t) => {
     await check(`decompose.${c}`, 'scenes/decompose.json', `&components=${c}`, ['--components', c], 160, 120);
   // Per-vertex (Gouraud) shading: the desktop GL renderer's picture only (the CPU renderer
   // shades per pixel: its fraction is reported). With the opengl model: libg3x's own look.
-  await check('sphere.per-vertex', 'scenes/sphere.json', '&shading=per-vertex', ['--shading', 'per-vertex'], 160, 120, 'report');
+  await check('sphere.per-vertex', 'scenes/sphere.json', '&shading=per-vertex', ['--shading', 'per-vertex'], 160, 120, 'vertex');
   await check('primitives.opengl.per-vertex', 'scenes/primitives.json', '&model=opengl&shading=per-vertex',
-              ['--model', 'opengl', '--shading', 'per-vertex'], 160, 120, 'report');
+              ['--model', 'opengl', '--shading', 'per-vertex'], 160, 120, 'vertex');
   await check('two-lights.per-vertex@400x300', 'scenes/two-lights.json', '&shading=per-vertex',
-              ['--shading', 'per-vertex'], 400, 300, 'report');
+              ['--shading', 'per-vertex'], 400, 300, 'vertex');
 
   // The frame through the read-back path (&present=cpu: the module's to8bit on the CPU, then
   // the bytes onto the canvas) instead of the default GPU pass that rounds as to8bit does.

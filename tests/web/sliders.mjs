@@ -95,6 +95,18 @@ await run('sliders', async (t) => {
     }
   }
 
+  // The renderer control (#illum-renderer: auto, gl, cpu): the CPU renderer's tracer draws
+  // the same formula at that point, in every model.
+  if (await t.controls(page, 'renderer', ['illum-renderer'])) {
+    await page.locator('#illum-renderer').selectOption('cpu');
+    for (const model of ['opengl', 'phong', 'blinn-phong', 'course']) {
+      await page.locator('#illum-model').selectOption(model);
+      state.model = model;
+      await expectPixel(`ray traced (#illum-renderer cpu), model ${model} (shine 0.05)`);
+    }
+    await page.locator('#illum-renderer').selectOption('auto');
+  }
+
   // The components' check boxes.
   if (await t.controls(page, 'components', ['illum-ambient', 'illum-diffuse', 'illum-specular'])) {
     for (const [id, name] of [['illum-specular', 'specular'], ['illum-ambient', 'ambient']]) {
