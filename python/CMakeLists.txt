@@ -74,6 +74,13 @@ target_compile_definitions(_illum PRIVATE ILLUM_VERSION="${PROJECT_VERSION}")
 set_target_properties(_illum PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ILLUM_PYTHON_DIR}/illum)
 add_dependencies(_illum illum_python_files)
 
+# The C++ side of the module's overhead benchmark (bench/python/run.sh): build/render_timer.
+if(ILLUM_BUILD_BENCH)
+  add_executable(render_timer ${PROJECT_SOURCE_DIR}/bench/python/render_timer.cpp)
+  target_link_libraries(render_timer PRIVATE illum::cpu illum::io)
+  illum_program(render_timer)
+endif()
+
 # --- installation: the package under the Python path Debian uses. /usr/lib/python3/dist-packages
 # for the prefix /usr (the .deb; Debian's python3 reads it for every 3.x), and
 # lib/python3.X/dist-packages under any other prefix (/usr/local: Debian's python3 reads

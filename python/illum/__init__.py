@@ -142,11 +142,9 @@ class Scene:
         return d.get(key)
 
     def _read_back(self, make, value):
-        _parts._trusted[0] = True
-        try:
-            return make(_resolved(value, self._base_dir) if self._base_dir != "." else value)
-        finally:
-            _parts._trusted[0] = False
+        if self._base_dir != ".":  # the files it names, as paths that hold anywhere
+            value = _resolved(value, self._base_dir)
+        return _parts.reading_back(make, value)
 
     @property
     def camera(self) -> Camera:

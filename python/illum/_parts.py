@@ -10,6 +10,7 @@ import dataclasses
 import math
 import numbers
 import os
+import threading
 from dataclasses import dataclass, field
 from typing import Any, Optional, Tuple, Union
 
@@ -17,9 +18,18 @@ from . import _document
 
 Vec3 = Tuple[float, float, float]
 
-# While parts are read back from a document the core has read already, they are not checked
-# again (a mesh file would be read once more).
-_trusted = [False]
+# While parts are read back from a document the core has read already (Scene.objects, ...),
+# they are not checked again (a mesh file would be read once more): a flag of each thread.
+_reading_back = threading.local()
+
+
+def reading_back(make, value):
+    """make(value) with the parts it makes left unchecked (they come from a read scene)."""
+    _reading_back.on = True
+    try:
+        return make(value)
+    finally:
+        _reading_back.on = False
 
 
 def _number(owner, name, v):
@@ -83,7 +93,7 @@ class _Part:
 
     def __post_init__(self):
         self._coerce()
-        if not _trusted[0]:
+        if not getattr(_reading_back, "on", False):
             _document.check(type(self).__name__, self._document())
 
     def _set(self, name, value):
