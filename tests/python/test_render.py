@@ -146,3 +146,15 @@ def test_images_show_themselves_as_png(tmp_path):
     # Only whole pictures are Images: a channel or a number is a plain array or number.
     assert type(img[..., 0]) is np.ndarray and not isinstance(img.mean(), np.ndarray)
     assert isinstance(img[10:20, 5:50], illum.Image)
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_a_scene_read_back_into_parts_renders_the_same(tmp_path, monkeypatch, name):
+    # Every scene file read back as parts (file names made to hold from any folder) and built
+    # again from them, elsewhere, draws the same picture.
+    scene = illum.Scene(scene_path(name))
+    monkeypatch.chdir(tmp_path)
+    again = illum.Scene(camera=scene.camera, lights=scene.lights, model=scene.model,
+                        background=scene.background, ambient=scene.ambient,
+                        objects=scene.objects, overlays=scene.overlays, raytrace=scene.raytrace)
+    assert_same(illum.render(again, W, H), illum.render(scene, W, H))
