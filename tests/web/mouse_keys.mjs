@@ -19,6 +19,8 @@ import { dot, norm, orbitOf, project, sub, unit } from './lib/model.mjs';
 
 const W = 400, H = 300;
 const close = (a, b, eps = 1e-3) => Math.abs(a - b) <= eps;
+// An angle's change, within (−π, π] (atan2 wraps at ±π).
+const turn = (from, to) => { const d = (to - from) % (2 * Math.PI); return d > Math.PI ? d - 2 * Math.PI : d <= -Math.PI ? d + 2 * Math.PI : d; };
 const closeV = (a, b, eps = 1e-3) => Array.isArray(a) && a.every((x, i) => close(x, b[i], eps));
 const fmt = (a) => (Array.isArray(a) ? '(' + a.map((x) => Number(x).toFixed(4)).join(', ') + ')' : String(a));
 
@@ -165,7 +167,7 @@ await run('mouse_keys', async (t) => {
   const l1 = orbitOf(s.lights[0].position, [0, 0, 0]);
   const lphi = Math.max(-Math.PI / 2, Math.min(Math.PI / 2, l0.phi + 0.005 * 20));
   t.ok('light mode, left drag (+40,−20): the light\'s θ += 0.2, φ += 0.1, distance kept',
-       close(l1.theta, l0.theta + 0.2) && close(l1.phi, lphi) && close(l1.dist, l0.dist),
+       close(turn(l0.theta, l1.theta), 0.2) && close(l1.phi, lphi) && close(l1.dist, l0.dist),
        `θ ${l0.theta} → ${l1.theta}, φ ${l0.phi} → ${l1.phi}, dist ${l0.dist} → ${l1.dist}`);
   t.ok('light mode: the camera stays', close(s.camera.theta, camBefore.theta) && close(s.camera.phi, camBefore.phi) && close(s.camera.dist, camBefore.dist));
   await page.mouse.move(...at(200, 150));
@@ -173,7 +175,7 @@ await run('mouse_keys', async (t) => {
   await t.settle(page);
   s = await t.state(page);
   const l2 = orbitOf(s.lights[0].position, [0, 0, 0]);
-  t.ok('light mode, wheel one notch up: the light\'s distance × 1.05', close(l2.dist, l1.dist * 1.05) && close(l2.theta, l1.theta),
+  t.ok('light mode, wheel one notch up: the light\'s distance × 1.05', close(l2.dist, l1.dist * 1.05) && close(turn(l1.theta, l2.theta), 0),
        `dist ${l1.dist} → ${l2.dist}`);
   await page.mouse.click(...at(200, 150), { button: 'right' });
   await t.settle(page);
