@@ -2,6 +2,7 @@
 KeyboardInterrupt (or whatever the SIGINT handler raises), returning no picture; and the GIL
 is free while the renderer works."""
 import _thread
+import os
 import signal
 import threading
 import time
@@ -134,3 +135,41 @@ def test_renders_on_threads_at_once():
         t.join()
     for img in out:
         assert np.array_equal(img, expected)
+
+
+def test_jupyters_interrupt_stops_a_render_in_the_kernel():
+    # The notebook's interrupt button: jupyter_client sends SIGINT to the kernel (ipykernel's
+    # interrupt_mode "signal"), whose main thread is in illum.render.
+    jupyter_client = pytest.importorskip("jupyter_client")
+    pytest.importorskip("ipykernel")
+    os.environ["PYDEVD_DISABLE_FILE_VALIDATION"] = "1"  # the kernel's debugger notes
+    km, kc = jupyter_client.manager.start_new_kernel(kernel_name="python3")
+    try:
+        kc.execute_interactive("import illum", timeout=120)
+        path = scene_path("mirrors.json")
+        msg_id = kc.execute("illum.render(%r, %d, %d, spp=%d)" % (
+            path, LONG["width"], LONG["height"], LONG["spp"]))
+        while True:  # the kernel is busy once it says so on iopub
+            msg = kc.get_iopub_msg(timeout=60)
+            if (msg["parent_header"].get("msg_id") == msg_id and msg["msg_type"] == "status"
+                    and msg["content"]["execution_state"] == "busy"):
+                break
+        time.sleep(1.0)  # well into the render
+        sent = time.monotonic()
+        km.interrupt_kernel()
+        while True:
+            reply = kc.get_shell_msg(timeout=60)
+            if reply["parent_header"].get("msg_id") == msg_id:
+                break
+        delay = time.monotonic() - sent
+        assert reply["content"]["status"] == "error"
+        assert reply["content"]["ename"] == "KeyboardInterrupt"
+        assert delay < 2.0, "the kernel answered %.2f s after the interrupt" % delay
+        # The kernel goes on: the next render is whole.
+        out = []
+        kc.execute_interactive("print(illum.render(%r, 40, 30).shape)" % path, timeout=120,
+                               output_hook=lambda m: out.append(m["content"].get("text", "")))
+        assert "(30, 40, 3)" in "".join(out)
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
