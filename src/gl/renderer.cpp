@@ -41,12 +41,15 @@ namespace {
 // triangles' edges: GpuMesh::drawEdges) and GL_PROGRAM_POINT_SIZE (always on there); its
 // glClearDepth takes a float.
 constexpr bool kEdgesForWireframe = true;
+// The background as to8bit rounds it (ILLUM_OUTPUT in shader.cpp: an 8-bit canvas).
+float clearValue(float c) { return static_cast<float>(toByte(c)) / 255.0f; }
 void depthClamp(bool) {}
 void polygonLines(bool) {}
 void programPointSize(bool) {}
 void clearDepth(float d) { glClearDepthf(d); }
 #else
 constexpr bool kEdgesForWireframe = false;  // glPolygonMode(GL_LINE) does it
+float clearValue(float c) { return c; }     // float framebuffers: to8bit rounds later
 void depthClamp(bool on) { on ? glEnable(GL_DEPTH_CLAMP) : glDisable(GL_DEPTH_CLAMP); }
 void polygonLines(bool on) { glPolygonMode(GL_FRONT_AND_BACK, on ? GL_LINE : GL_FILL); }
 void programPointSize(bool on) {
@@ -337,7 +340,8 @@ void Renderer::beginFrame(const Scene& frame, const DrawOptions& o) {
   glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
   r.multisampled = sampleBuffers > 0;  // CPU culling assumes pixel-centre sampling
   glViewport(0, 0, o.width, o.height);
-  glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
+  glClearColor(clearValue(frame.background.r), clearValue(frame.background.g),
+               clearValue(frame.background.b), 1.0f);
   clearDepth(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);

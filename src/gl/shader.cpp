@@ -11,13 +11,26 @@ namespace {
 
 #if defined(__EMSCRIPTEN__)
 // WebGL2 compiles GLSL ES 3.00, which needs default precisions in the fragment stage; the
-// shaders are otherwise the same text (docs/web.md), but for ILLUM_NO_DEPTH_CLAMP: OpenGL ES
-// has no GL_DEPTH_CLAMP, which the sphere impostors' proxies need (sphere_vert.glsl).
+// shaders are otherwise the same text (docs/web.md), but for ILLUM_NO_DEPTH_CLAMP (OpenGL ES
+// has no GL_DEPTH_CLAMP, which the sphere impostors' proxies need: sphere_vert.glsl) and
+// ILLUM_OUTPUT: the page draws into the canvas's 8-bit buffer, whose store rounds exact
+// halves its own way, so each colour is first rounded as to8bit does (docs/model.md §7,
+// src/core/image.cpp toByte: clamp, the nearest k/255, halves away from zero; x − floor(x)
+// is exact in floats), and k/255 is stored as k by any rounding. Harmless in a float target.
 constexpr const char* kVersion =
     "#version 300 es\nprecision highp float;\nprecision highp int;\n"
-    "#define ILLUM_NO_DEPTH_CLAMP 1\n";
+    "#define ILLUM_NO_DEPTH_CLAMP 1\n"
+    "float illum_to_byte(float v) {\n"
+    "  if (!(v > 0.0)) return 0.0;\n"
+    "  if (v >= 1.0) return 1.0;\n"
+    "  float x = v * 255.0, f = floor(x);\n"
+    "  return (x - f >= 0.5 ? f + 1.0 : f) / 255.0;\n"
+    "}\n"
+    "#define ILLUM_OUTPUT(c) vec4(illum_to_byte((c).r), illum_to_byte((c).g), "
+    "illum_to_byte((c).b), (c).a)\n";
 #else
-constexpr const char* kVersion = "#version 330 core\n";
+// The framebuffers are float ones: colours are stored as computed (to8bit rounds on the CPU).
+constexpr const char* kVersion = "#version 330 core\n#define ILLUM_OUTPUT(c) (c)\n";
 #endif
 
 }  // namespace

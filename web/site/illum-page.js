@@ -538,10 +538,12 @@
     }
     const view = ['model', 'components', 'shading'].map((k) => params.get(k) || '');
     if (num('illum_set_view', ['string', 'string', 'string'], view) !== 0) return fail(moduleError());
-    // present=cpu: frames read back and rounded on the CPU (the tests' reference, same bytes).
-    if (params.has('present') && !/^(cpu|gpu)$/.test(params.get('present')))
-      return fail('present: expected "cpu" or "gpu", got "' + params.get('present') + '"');
-    num('illum_set_present', ['number'], [params.get('present') === 'cpu' ? 1 : 0]);
+    // present=direct (default: drawn into the canvas), gpu (a float target and a rounding
+    // pass) or cpu (read back and rounded on the CPU: the tests' reference): the same bytes.
+    const present = params.get('present') || 'direct';
+    if (!/^(direct|cpu|gpu)$/.test(present))
+      return fail('present: expected "direct", "gpu" or "cpu", got "' + present + '"');
+    num('illum_set_present', ['number'], [{ direct: 0, cpu: 1, gpu: 2 }[present]]);
     if (!/^(auto|gl|cpu)$/.test(renderer)) return fail('renderer: expected "auto", "gl" or "cpu", got "' + renderer + '"');
     if (params.get('view') === 'decompose') num('illum_set_decompose', ['number'], [1]);
     else if (params.has('view')) return fail('view: expected "decompose", got "' + params.get('view') + '"');

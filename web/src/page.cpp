@@ -72,11 +72,19 @@ void drawView(int components, int x0) {
   d.width = s.width;
   d.height = s.height;
   d.components = components;
-  s.presenter->bindTarget(s.width, s.height);
+  // Directly: the canvas's own colour and depth buffers (RGBA8, 24-bit depth as the float
+  // target's), the GPU rounding to the nearest k/255 as it stores (OpenGL ES 3.0 §2.1.6:
+  // the same as to8bit but for exact halves, which the tests would see).
+  const bool direct = s.present == PageState::Present::Direct && !s.decompose;
+  if (direct)
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  else
+    s.presenter->bindTarget(s.width, s.height);
   s.renderer->draw(*s.scene, d);
   const gl::Overlay ov = pageOverlay();
   if (!ov.lines.empty() || !ov.points.empty()) s.renderer->drawOverlay(*s.scene, ov, d);
-  if (s.presentOnCpu)
+  if (direct) return;
+  if (s.present == PageState::Present::Cpu)
     s.presenter->bytesToCanvas(s.presenter->readBack(), x0);
   else
     s.presenter->toCanvas(x0);
@@ -126,7 +134,8 @@ EMSCRIPTEN_KEEPALIVE int illum_start(int width, int height) {
     a.majorVersion = 2;
     a.minorVersion = 0;
     a.alpha = false;
-    a.depth = false;      // the renderer draws into its own framebuffer
+    a.depth = true;  // for frames drawn directly (the others have their own)
+    a.stencil = false;
     a.antialias = false;  // a blit needs a single-sampled canvas
     a.preserveDrawingBuffer = true;
     s.context = emscripten_webgl_create_context("#illum-canvas", &a);
@@ -215,9 +224,14 @@ EMSCRIPTEN_KEEPALIVE void illum_finish() {
   glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
 }
 
-/// How frames reach the canvas: 0 converted on the GPU (default), 1 read back and converted
-/// on the CPU (the same bytes: the tests compare the two).
-EMSCRIPTEN_KEEPALIVE void illum_set_present(int cpu) { s.presentOnCpu = cpu != 0; }
+/// How frames reach the canvas (PageState::Present): 0 drawn directly (default), 1 read back
+/// and rounded on the CPU, 2 through the float target and the GPU's to8bit pass (the same
+/// bytes: the tests compare them).
+EMSCRIPTEN_KEEPALIVE void illum_set_present(int mode) {
+  s.present = mode == 1   ? PageState::Present::Cpu
+              : mode == 2 ? PageState::Present::Gpu
+                          : PageState::Present::Direct;
+}
 
 /// The last call's message (empty after a success).
 EMSCRIPTEN_KEEPALIVE const char* illum_error() { return s.error.c_str(); }

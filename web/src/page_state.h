@@ -35,8 +35,11 @@ struct PageState {
   int width = 0, height = 0;  ///< one view (the canvas is 4 views wide when decomposed)
   std::unique_ptr<gl::Renderer> renderer;
   std::unique_ptr<Presenter> presenter;  ///< the float target and its way onto the canvas
-  bool presentOnCpu = false;             ///< through the CPU (the tests' reference path)
-  std::unique_ptr<Scene> scene;          ///< the last good scene
+  /// How a WebGL2 frame reaches the canvas (present.h): drawn into it directly, the GPU
+  /// rounding each colour as it stores it (default); through the float target and the
+  /// to8bit pass (the decomposition view always); or read back and rounded on the CPU.
+  enum class Present { Direct, Gpu, Cpu } present = Present::Direct;
+  std::unique_ptr<Scene> scene;  ///< the last good scene
   std::string sceneName;
   std::string error;  ///< the last call's message
 

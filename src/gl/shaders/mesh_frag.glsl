@@ -10,5 +10,5 @@ void main() {
   // Interpolated normal, renormalised: the CPU renderer does the same with barycentrics.
   vec3 c = shade(vPosition, faceViewer(normalize(vNormal), vPosition));
 #endif
-  fragColor = vec4(illum_clamp_color(c), 1.0);
+  fragColor = ILLUM_OUTPUT(vec4(illum_clamp_color(c), 1.0));
 }

@@ -1,4 +1,4 @@
 in vec3 vColor;
 out vec4 fragColor;
 
-void main() { fragColor = vec4(vColor, 1.0); }
+void main() { fragColor = ILLUM_OUTPUT(vec4(vColor, 1.0)); }

@@ -31,5 +31,5 @@ void main() {
   vec3 N = normalize(uNormalFromObject * (o + t * od));
   vec4 clip = uClipFromWorld * vec4(P, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
-  fragColor = vec4(illum_clamp_color(shade(P, faceViewer(N, P))), 1.0);
+  fragColor = ILLUM_OUTPUT(vec4(illum_clamp_color(shade(P, faceViewer(N, P))), 1.0));
 }
