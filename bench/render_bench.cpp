@@ -5,6 +5,8 @@
 //   BM_BvhBuild/mesh1m    illum::render on a 1x1 image: Embree scene + BVH build, one ray
 //   BM_Render/<scene>     illum::render at 1920x1080 (BVH build included, as the CLI does),
 //                         Mrays/s = 1920·1080 primary rays per wall-clock second
+//   BM_RenderPortable/<scene> the same pixels by illum::renderPortable: the same tracer on
+//                         the core's portable BVH instead of Embree (what the web page runs)
 //   BM_BoundsSolid/mesh1m boundsSolid, what the OpenGL renderer checks at each upload to cull
 //                         the back faces of solids
 //   BM_CullTriangles/mesh1m cullTriangles at 1280x720 with back faces culled, what the
@@ -21,6 +23,7 @@
 #include "gl/screen_culling.h"
 #include "illum/cpu/render.h"
 #include "illum/io/scene_files.h"
+#include "illum/portable_render.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
 
@@ -85,6 +88,21 @@ void BM_Render(benchmark::State& state, const std::string& name) {
                          benchmark::Counter::kIsRate);
 }
 
+void BM_RenderPortable(benchmark::State& state, const std::string& name) {
+  const illum::Scene& s = scene(name);
+  illum::RenderOptions o;
+  o.width = kWidth;
+  o.height = kHeight;
+  for (auto _ : state) {
+    illum::Image img = illum::renderPortable(s, o);
+    benchmark::DoNotOptimize(img.pixels.data());
+  }
+  state.counters["triangles"] = static_cast<double>(triangles(s));
+  state.counters["Mrays/s"] =
+      benchmark::Counter(double(kWidth) * kHeight * 1e-6 * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+
 void BM_BoundsSolid(benchmark::State& state, const std::string& name) {
   const illum::Scene& s = scene(name);
   bool solid = false;
@@ -134,6 +152,13 @@ BENCHMARK_CAPTURE(BM_Render, shine, std::string("shine"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Render, mesh1m, std::string("mesh1m"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK_CAPTURE(BM_RenderPortable, shine, std::string("shine"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_RenderPortable, mesh1m, std::string("mesh1m"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -86,7 +86,31 @@ struct Rng {
 
 /// The material and normal at a hit once textures, bump maps and normal maps are applied
 /// (docs/model.md §5): `out` is m with its colour textured, N (facing the viewer) tilted.
-void applyDetail(const Material& m, const SurfaceHit& hit, Material& out, glm::vec3& N);
+/// The texture multiplies the colour; a bump map tilts N by the height's gradient along the
+/// tangent frame, N' = normalize(N − s (h_u T + h_v B)); a normal map replaces N by
+/// T n_x + B n_y + N n_z with n = 2·rgb − 1 (tangent space, T = ∂P/∂u, B = N × T)
+/// (docs/raytracing.md). Inlined into shadeHit, its one caller, as lightVisibility is (as
+/// they were when they were the CPU renderer's own static functions: the same speed).
+[[gnu::always_inline]] inline void applyDetail(const Material& m, const SurfaceHit& hit,
+                                               Material& out, glm::vec3& N) {
+  out = m;
+  if (m.texture.present()) out.color = m.color * m.texture.sample(hit.uv);
+  if (!m.bump.present() && !m.normalMap.present()) return;
+  glm::vec3 T = hit.tangent - glm::dot(hit.tangent, N) * N;  // Gram-Schmidt against N
+  const float lt = glm::length(T);
+  if (lt < 1e-6f) return;  // no tangent frame here (a pole): the normal stays
+  T /= lt;
+  const glm::vec3 B = glm::cross(N, T);
+  if (m.normalMap.present()) {
+    const glm::vec3 n = 2.0f * m.normalMap.sample(hit.uv) - 1.0f;
+    const glm::vec3 p = n.x * T + n.y * B + n.z * N;
+    if (glm::length(p) > 0.0f) N = glm::normalize(p);
+  }
+  if (m.bump.present()) {
+    const glm::vec2 g = m.bumpScale * m.bump.heightGradient(hit.uv);
+    N = glm::normalize(N - g.x * T - g.y * B);
+  }
+}
 
 /// Whether the scene needs Whitted's tracer: shadows, or mirrors or refraction somewhere.
 bool needsWhitted(const Scene& s);
@@ -110,8 +134,8 @@ struct Frame {
 /// shading normal: a light below its horizon contributes no diffuse or specular term in any
 /// model, so no shadow ray is traced towards it.
 template <class B>
-void lightVisibility(const Frame<B>& f, glm::vec3 P, glm::vec3 N, glm::vec3 Ng, Rng& rng,
-                     float* vis) {
+[[gnu::always_inline]] inline void lightVisibility(const Frame<B>& f, glm::vec3 P, glm::vec3 N,
+                                                   glm::vec3 Ng, Rng& rng, float* vis) {
   const std::vector<PointLight>& lights = f.scene.lights;
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const PointLight& L = lights[i];

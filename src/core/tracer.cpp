@@ -33,30 +33,6 @@ TracePlan planTrace(const Scene& scene, const RenderOptions& options, int bandRo
 
 namespace tracer {
 
-// The texture multiplies the colour; a bump map tilts N by the height's gradient along the
-// tangent frame, N' = normalize(N − s (h_u T + h_v B)); a normal map replaces N by
-// T n_x + B n_y + N n_z with n = 2·rgb − 1 (tangent space, T = ∂P/∂u, B = N × T)
-// (docs/model.md §5, docs/raytracing.md).
-void applyDetail(const Material& m, const SurfaceHit& hit, Material& out, glm::vec3& N) {
-  out = m;
-  if (m.texture.present()) out.color = m.color * m.texture.sample(hit.uv);
-  if (!m.bump.present() && !m.normalMap.present()) return;
-  glm::vec3 T = hit.tangent - glm::dot(hit.tangent, N) * N;  // Gram-Schmidt against N
-  const float lt = glm::length(T);
-  if (lt < 1e-6f) return;  // no tangent frame here (a pole): the normal stays
-  T /= lt;
-  const glm::vec3 B = glm::cross(N, T);
-  if (m.normalMap.present()) {
-    const glm::vec3 n = 2.0f * m.normalMap.sample(hit.uv) - 1.0f;
-    const glm::vec3 p = n.x * T + n.y * B + n.z * N;
-    if (glm::length(p) > 0.0f) N = glm::normalize(p);
-  }
-  if (m.bump.present()) {
-    const glm::vec2 g = m.bumpScale * m.bump.heightGradient(hit.uv);
-    N = glm::normalize(N - g.x * T - g.y * B);
-  }
-}
-
 bool needsWhitted(const Scene& s) {
   if (s.raytrace.shadows && !s.lights.empty()) return true;
   if (s.raytrace.depth <= 0) return false;
