@@ -467,7 +467,11 @@
   function wirePointer() {
     const touches = new Map();
     let pinch = 0;  // the fingers' distance at the last move
-    const at = (e) => { const r = canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
+    // Canvas pixels from its top-left pixel: the bounding box includes the CSS border.
+    const at = (e) => {
+      const r = canvas.getBoundingClientRect();
+      return [e.clientX - r.left - canvas.clientLeft, e.clientY - r.top - canvas.clientTop];
+    };
     const glfwButton = (b) => [0, 2, 1][b] ?? b;  // DOM 0 left, 1 middle, 2 right
     const pointer = (kind, button, e) => after(str('illum_pointer', ['number', 'number', 'number', 'number'], [kind, button, ...at(e)]));
     const spread = () => { const [a, b] = [...touches.values()]; return Math.hypot(a[0] - b[0], a[1] - b[1]); };
