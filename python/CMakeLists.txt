@@ -74,11 +74,15 @@ target_compile_definitions(_illum PRIVATE ILLUM_VERSION="${PROJECT_VERSION}")
 set_target_properties(_illum PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ILLUM_PYTHON_DIR}/illum)
 add_dependencies(_illum illum_python_files)
 
-# The C++ side of the module's overhead benchmark (bench/python/run.sh): build/render_timer.
+# The module's overhead benchmark (bench/python/run.sh): build/render_timer makes the same
+# picture in C++ and through Python in one process, with an embedded interpreter.
 if(ILLUM_BUILD_BENCH)
-  add_executable(render_timer ${PROJECT_SOURCE_DIR}/bench/python/render_timer.cpp)
-  target_link_libraries(render_timer PRIVATE illum::cpu illum::io)
-  illum_program(render_timer)
+  find_package(Python3 QUIET COMPONENTS Development.Embed)
+  if(Python3_Development.Embed_FOUND)
+    add_executable(render_timer ${PROJECT_SOURCE_DIR}/bench/python/render_timer.cpp)
+    target_link_libraries(render_timer PRIVATE illum::cpu illum::io pybind11::embed Python3::Python)
+    illum_program(render_timer)
+  endif()
 endif()
 
 # --- installation: the package under the Python path Debian uses. /usr/lib/python3/dist-packages

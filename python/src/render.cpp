@@ -4,15 +4,19 @@
 
 #include "bindings.h"  // first: Python.h before the standard headers
 
+#include <pthread.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "illum/cpu/render.h"
 #include "illum/error.h"
@@ -28,6 +32,72 @@ namespace illum::python {
 
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "an Image's pixels are packed floats");
 
+namespace {
+
+// The threads that make the pictures: long-lived, so that a render does not pay for a new
+// thread, nor for the thread-local state TBB and Embree make for each thread that builds or
+// traces (about 0.3 ms of CPU a render, measured: docs/performance.md). A render takes an
+// idle one, or starts one when all are busy (renders on several Python threads at once).
+// Leaked on purpose, with detached threads: they wait on it until the process ends.
+class RenderThreads {
+ public:
+  static RenderThreads& get() {
+    static RenderThreads* threads = [] {
+      auto* t = new RenderThreads;
+      // A forked child has none of its parent's threads: it starts its own.
+      pthread_atfork(nullptr, nullptr, [] { RenderThreads::get().idle_.clear(); });
+      return t;
+    }();
+    return *threads;
+  }
+
+  /// Runs `job` on an idle thread of the pool (a new one if none is idle); returns at once.
+  void run(std::function<void()> job) {
+    Worker* w = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!idle_.empty()) {
+        w = idle_.back();
+        idle_.pop_back();
+      }
+    }
+    if (!w) {
+      w = new Worker;
+      std::thread([this, w] { loop(w); }).detach();
+    }
+    std::lock_guard<std::mutex> lock(w->mutex);
+    w->job = std::move(job);
+    w->wake.notify_one();
+  }
+
+ private:
+  struct Worker {
+    std::mutex mutex;
+    std::condition_variable wake;
+    std::function<void()> job;
+  };
+  std::mutex mutex_;
+  std::vector<Worker*> idle_;
+
+  void loop(Worker* w) {
+    for (;;) {
+      std::function<void()> job;
+      {
+        std::unique_lock<std::mutex> lock(w->mutex);
+        w->wake.wait(lock, [w] { return static_cast<bool>(w->job); });
+        job = std::move(w->job);
+        w->job = nullptr;
+      }
+      job();
+      job = nullptr;  // its captures go before the thread is handed out again
+      std::lock_guard<std::mutex> lock(mutex_);
+      idle_.push_back(w);
+    }
+  }
+};
+
+}  // namespace
+
 Image runInterruptibly(const std::function<Image(const std::function<bool()>& cancelled)>& work) {
   std::atomic<bool> cancel{false};
   const std::function<bool()> cancelled = [&cancel] {
@@ -38,34 +108,26 @@ Image runInterruptibly(const std::function<Image(const std::function<bool()>& ca
   std::unique_ptr<py::error_already_set> raised;  // what a signal handler raised
   {
     py::gil_scoped_release released;
-    std::mutex m;
-    std::condition_variable cv;
-    bool done = false;
-    std::thread worker([&] {
+    // The job owns the promise; this frame only waits for its future, so it may go as soon as
+    // the job has set it (result and failure are written before).
+    auto promise = std::make_shared<std::promise<void>>();
+    std::future<void> finished = promise->get_future();
+    RenderThreads::get().run([&work, &cancelled, &result, &failure, promise] {
       try {
         result.emplace(work(cancelled));
       } catch (...) {
         failure = std::current_exception();
       }
-      std::lock_guard<std::mutex> lock(m);
-      done = true;
-      cv.notify_one();
+      promise->set_value();
     });
-    std::unique_lock<std::mutex> lock(m);
-    while (!cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; })) {
+    while (finished.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
       if (raised) continue;  // cancelled already: waiting for the renderer to stop
-      lock.unlock();
-      {
-        py::gil_scoped_acquire gil;
-        if (PyErr_CheckSignals() != 0) {
-          raised = std::make_unique<py::error_already_set>();  // takes the pending exception
-          cancel = true;
-        }
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) {
+        raised = std::make_unique<py::error_already_set>();  // takes the pending exception
+        cancel = true;
       }
-      lock.lock();
     }
-    lock.unlock();
-    worker.join();
   }
   if (raised) throw std::move(*raised);  // no picture: the render was cut short or dropped
   if (failure) std::rethrow_exception(failure);

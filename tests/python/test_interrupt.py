@@ -173,3 +173,18 @@ def test_jupyters_interrupt_stops_a_render_in_the_kernel():
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
+
+
+def _child_render(path):
+    return illum.render(path, 64, 48).tobytes()
+
+
+def test_forked_children_render_too():
+    # multiprocessing forks: the child has none of the parent's render threads and starts its
+    # own (a fork handler resets the module's list of idle ones).
+    import multiprocessing
+    path = scene_path("sphere.json")
+    expected = illum.render(path, 64, 48).tobytes()  # the parent's render threads exist now
+    with multiprocessing.get_context("fork").Pool(2) as pool:
+        got = pool.map_async(_child_render, [path] * 4).get(timeout=120)
+    assert got == [expected] * 4
