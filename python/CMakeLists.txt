@@ -72,6 +72,10 @@ if(ILLUM_WITH_GL)
 endif()
 target_compile_definitions(_illum PRIVATE ILLUM_VERSION="${PROJECT_VERSION}")
 set_target_properties(_illum PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ILLUM_PYTHON_DIR}/illum)
+# The library's own functions stay inside the module: hidden (--exclude-libs), they are called
+# directly rather than through the PLT as a shared object's exported functions are, and the
+# module exports PyInit__illum alone (docs/performance.md, "The Python module").
+target_link_options(_illum PRIVATE -Wl,--exclude-libs,ALL)
 add_dependencies(_illum illum_python_files)
 
 # The module's overhead benchmark (bench/python/run.sh): build/render_timer makes the same
