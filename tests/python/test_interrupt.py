@@ -165,11 +165,17 @@ def test_jupyters_interrupt_stops_a_render_in_the_kernel():
         assert reply["content"]["status"] == "error"
         assert reply["content"]["ename"] == "KeyboardInterrupt"
         assert delay < 2.0, "the kernel answered %.2f s after the interrupt" % delay
-        # The kernel goes on: the next render is whole.
-        out = []
-        kc.execute_interactive("print(illum.render(%r, 40, 30).shape)" % path, timeout=120,
-                               output_hook=lambda m: out.append(m["content"].get("text", "")))
-        assert "(30, 40, 3)" in "".join(out)
+        # The kernel goes on: the next render is whole. (Right after an error ipykernel aborts
+        # the requests that reach it for a moment: those are sent again.)
+        for _ in range(50):
+            reply = kc.execute_interactive("shape = illum.render(%r, 40, 30).shape" % path,
+                                           user_expressions={"s": "shape"}, timeout=120,
+                                           output_hook=lambda m: None)
+            if reply["content"]["status"] != "aborted":
+                break
+            time.sleep(0.1)
+        assert reply["content"]["status"] == "ok", reply["content"]
+        assert reply["content"]["user_expressions"]["s"]["data"]["text/plain"] == "(30, 40, 3)"
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
