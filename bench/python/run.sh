@@ -3,9 +3,11 @@
 #   - the same picture made in C++ with the library and through Python (illum.figure,
 #     illum.render: the array without a copy), alternately, picture by picture, in one process
 #     (build/render_timer embeds the interpreter), at 1920x1080: the shine figure and
-#     scenes/primitives.json, PAIRS pairs each (default 40). Reported: the medians of each side,
-#     wall-clock and the process's CPU time (every thread's), and the median of the pairs'
-#     ratios with its quartiles (a change of load on the machine hits both sides of a pair).
+#     scenes/primitives.json, PAIRS pairs each (default 40), and a 1x1 picture (what a call
+#     costs beyond its picture), 25 x PAIRS pairs. Reported, wall-clock and the process's CPU
+#     time (every thread's): the medians of each side, the median of the pairs' differences
+#     and ratios with the ratios' quartiles (a change of load on the machine hits both sides of
+#     a pair), and the minima of each side (the least disturbed picture).
 #   - the module's import time: python3 -X importtime (illum and what it imports, numpy among
 #     them; median of 9 runs), and hyperfine of `python3 -c "import illum"` against
 #     `python3 -c "import numpy"` and `python3 -c pass`.
@@ -22,21 +24,28 @@ export PYTHONPATH="$build/python"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); load average $(cut -d' ' -f1-3 /proc/loadavg)"
-for job in "figure - 1920 1080" "render $src/scenes/primitives.json 1920 1080"; do
+# name, render_timer's arguments, pairs: the goal's two pictures, and what one call costs
+# beyond the picture (a 1x1 render of a sphere: the call, the hand-over to a render thread,
+# the array).
+for job in "shine-figure figure - 1920 1080 $pairs" \
+           "primitives.json render $src/scenes/primitives.json 1920 1080 $pairs" \
+           "1x1-sphere render $src/scenes/sphere.json 1 1 $((pairs * 25))"; do
   set -- $job
-  "$build/render_timer" "$@" "$pairs" >"$tmp/$1"
-  "$python" - "$1" "$tmp/$1" <<'PY'
+  name=$1; shift
+  "$build/render_timer" "$@" >"$tmp/$name"
+  "$python" - "$name" "$3x$4" "$tmp/$name" <<'PY'
 import statistics, sys
-name, rows = sys.argv[1], [tuple(map(float, line.split())) for line in open(sys.argv[2])]
-what = "shine figure" if name == "figure" else "primitives.json"
+name, size, rows = sys.argv[1], sys.argv[2], [tuple(map(float, l.split())) for l in open(sys.argv[3])]
 for k, kind in ((0, "wall"), (1, "CPU ")):
     c = statistics.median(r[k] for r in rows)
     p = statistics.median(r[k + 2] for r in rows)
-    ratios = sorted(r[k + 2] / r[k] - 1 for r in rows)
-    q1, med, q3 = statistics.quantiles(ratios, n=4)
-    print("%-16s 1920x1080 %s  C++ %7.1f ms  Python %7.1f ms  pairs: Python %+6.2f %% "
-          "(quartiles %+.2f, %+.2f %%; %d pairs)" % (what, kind, 1e3 * c, 1e3 * p, 100 * med,
-                                                     100 * q1, 100 * q3, len(rows)))
+    q1, med, q3 = statistics.quantiles([r[k + 2] / r[k] - 1 for r in rows], n=4)
+    d = statistics.median(r[k + 2] - r[k] for r in rows)
+    lo_c, lo_p = min(r[k] for r in rows), min(r[k + 2] for r in rows)
+    print("%-15s %9s %s  medians C++ %8.3f ms, Python %8.3f ms; pairs %+7.3f ms, %+6.2f %% "
+          "(quartiles %+.2f, %+.2f %%); minima %8.3f, %8.3f ms (%+.2f %%); %d pairs"
+          % (name, size, kind, 1e3 * c, 1e3 * p, 1e3 * d, 100 * med, 100 * q1, 100 * q3,
+             1e3 * lo_c, 1e3 * lo_p, 100 * (lo_p / lo_c - 1), len(rows)))
 PY
 done
 echo "import time (python3 -X importtime, cumulative, median of 9 runs):"

@@ -6,17 +6,19 @@ a value out of illum's range an InputError (a ValueError), `Material: "shine" mu
 got 1.5`. `dataclasses.replace(part, field=value)` (or `part.replace(...)`) makes a changed
 copy, checked again."""
 
+from __future__ import annotations  # the annotations stay text: no need to import typing
+
 import dataclasses
 import math
 import numbers
 import os
 import threading
 from dataclasses import dataclass, field
-from typing import Any, Optional, Tuple, Union
 
 from . import _document
 
-Vec3 = Tuple[float, float, float]
+# The annotations below are read by editors and dataclasses only (as text); the types are in
+# __init__.pyi. (typing is not imported: it would add to the import time.)
 
 # While parts are read back from a document the core has read already (Scene.objects, ...),
 # they are not checked again (a mesh file would be read once more): a flag of each thread.
@@ -245,7 +247,7 @@ class Camera(_Part):
     @classmethod
     def spherical(cls, theta: float = math.pi / 4, phi: float = math.asin(1 / math.sqrt(3)),
                   dist: float = 5 * math.sqrt(3), target: Vec3 = (0.0, 0.0, 0.0),
-                  **kwargs: Any) -> "Camera":
+                  **kwargs) -> Camera:
         """The camera at target + dist·(cosθ cosφ, sinθ cosφ, sinφ), up (0,0,±1) (model.md §4);
         the defaults give (5,5,5) about the origin."""
         return cls(target=target, theta=theta, phi=phi, dist=dist, **kwargs)
