@@ -1,7 +1,7 @@
 // Fuzz harness: bytes -> illum::parseScene (the JSON reader and the scene builder: primitives,
 // transforms, textures and meshes relative to scenes/) -> an 8x8 render with the CPU renderer
-// (Embree, the Whitted ray tracer, the overlay rasteriser) and, for one input in 16, the
-// decomposition figure. See fuzz_scene_common.h for the work bound.
+// (the Whitted ray tracer and the overlay rasteriser, on Embree and on the portable BVH) and,
+// for one input in 16, the decomposition figure. See fuzz_scene_common.h for the work bound.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // The scene harnesses' common path: JSON text -> illum::parseScene -> the work bounded ->
-// an 8x8 render (CPU, or OpenGL headless).
+// an 8x8 render (CPU on Embree and on the portable BVH, or OpenGL headless).
 //
 // The format allows scenes that are slow by design (65536 samples per pixel, 65536 shadow rays
 // per light, 4096-segment spheres of 17 M triangles). So that a timeout means a hang and not a
@@ -23,6 +23,7 @@
 #include "illum/cpu/figures.h"
 #include "illum/cpu/render.h"
 #include "illum/io/scene_files.h"
+#include "illum/portable_render.h"
 #include "illum/scene.h"
 #include "illum/scene_file.h"
 
@@ -88,8 +89,9 @@ inline illum::RenderOptions optionsFor(std::uint32_t hash) {
   return o;
 }
 
-/// Parses, bounds and renders with the CPU renderer (and, for one input in 16, the
-/// decomposition figure: four renders). Prints the text first when ILLUM_FUZZ_PRINT is set.
+/// Parses, bounds and renders with the CPU renderer, on Embree and on the core's portable BVH
+/// (the web page's tracer), and, for one input in 16, the decomposition figure (four renders).
+/// Prints the text first when ILLUM_FUZZ_PRINT is set.
 inline void renderCpu(const std::string& text, std::uint32_t hash) {
   if (envFlag("ILLUM_FUZZ_PRINT")) std::fprintf(stderr, "%s\n", text.c_str());
   illum::Scene scene;
@@ -97,6 +99,7 @@ inline void renderCpu(const std::string& text, std::uint32_t hash) {
   illum::RenderOptions options = optionsFor(hash);
   if (!boundWork(scene, options)) return;
   expectingInputErrors([&] { (void)illum::render(scene, options); });
+  expectingInputErrors([&] { (void)illum::renderPortable(scene, options); });
   if (hash % 16 == 0) expectingInputErrors([&] { (void)illum::decomposition(scene, options); });
 }
 
