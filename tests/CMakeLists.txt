@@ -107,13 +107,13 @@ add_test(NAME portable.core_builds_for_wasm
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-tmp/portable-wasm)
 set_tests_properties(portable.core_builds_for_wasm PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 
-# The web page (build-web/site, `make web`; docs/web.md) in headless chromium draws the scenes as
-# the CPU and GL renderers do; skipped without emscripten, chromium or the web build.
+# The web page (build-web/site, `make web`; docs/web.md) through its URL contract and
+# `chromium --dump-dom` alone (no node packages): one scene, its model/components/shading
+# variants and the refusals; the web.browser_* tests below cover every scene. Skipped without
+# emscripten, chromium or the web build.
 add_test(NAME web.page_draws_same_pixels
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/web_pixels.sh ${PROJECT_SOURCE_DIR}
-                 ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-tmp/web scenes/sphere.json
-                 scenes/two-lights.json scenes/primitives.json scenes/overlays.json
-                 scenes/decompose.json)
+                 ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-tmp/web scenes/sphere.json)
 # It runs `illum render --renderer gl` (a GL context: ILLUM_GL_TEST_PROPERTIES).
 set_tests_properties(web.page_draws_same_pixels PROPERTIES ${ILLUM_GL_TEST_PROPERTIES})
 set_tests_properties(web.page_draws_same_pixels PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
