@@ -61,7 +61,7 @@ web/node_modules: web/package-lock.json | deps
 
 # The web page (docs/web.md): the core and the OpenGL renderer compiled to WebAssembly by
 # Debian's emscripten (NODE_PATH: its JavaScript modules), and the static site in
-# build-web/site/. The ctest web.page_draws_same_pixels compares it in chromium.
+# build-web/site/. The ctests web.browser_* test it in chromium (docs/web.md).
 web: deps
 	@NODE_PATH=/usr/share/nodejs emcmake cmake -S web -B build-web -DCMAKE_BUILD_TYPE=Release >/dev/null
 	@NODE_PATH=/usr/share/nodejs cmake --build build-web -j $(JOBS)
