@@ -56,8 +56,8 @@ void checkMemory(int w, int h, double perPixel, long long maxMemoryMiB);
 
 /// Runs `work` on one of the module's render threads with the GIL released, the calling thread
 /// waiting for it and calling PyErr_CheckSignals every 20 ms (Python runs signal handlers on
-/// the main thread only). When a handler raises (Ctrl-C: KeyboardInterrupt), `cancelled` turns true,
-/// which the CPU renderer polls before each tile (RenderOptions::cancelled), and once `work`
+/// the main thread only). When a handler raises (Ctrl-C: KeyboardInterrupt), `cancelled` turns
+/// true, which the CPU renderer polls before each tile (RenderOptions::cancelled), and once `work`
 /// has returned or thrown, that Python exception is raised: no picture is returned. Other
 /// errors of `work` are rethrown as they are.
 Image runInterruptibly(const std::function<Image(const std::function<bool()>& cancelled)>& work);
