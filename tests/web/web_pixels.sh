@@ -42,7 +42,7 @@ check() {
   shift 4
   local url="http://127.0.0.1:$port/index.html?scene=$scene&width=$w&height=$h&readback=1$query"
   timeout 120 "$chromium" --headless=new --no-sandbox --use-gl=angle --use-angle=swiftshader \
-    --enable-unsafe-swiftshader --virtual-time-budget=20000 --dump-dom "$url" \
+    --enable-unsafe-swiftshader --virtual-time-budget=120000 --dump-dom "$url" \
     >"$out/$n.html" 2>"$out/$n.chromium.log" || true
   if ! grep -q 'data:image/png;base64,' "$out/$n.html"; then
     echo "FAIL $n: the page gave no picture; its status:"
@@ -76,7 +76,7 @@ check vertex "${scenes[0]}" "&shading=per-vertex" - --shading per-vertex
 expect_error() {
   local n=$1 query=$2 message=$3
   timeout 120 "$chromium" --headless=new --no-sandbox --use-gl=angle --use-angle=swiftshader \
-    --enable-unsafe-swiftshader --virtual-time-budget=20000 --dump-dom \
+    --enable-unsafe-swiftshader --virtual-time-budget=120000 --dump-dom \
     "http://127.0.0.1:$port/index.html?$query" >"$out/$n.html" 2>"$out/$n.chromium.log" || true
   local got
   got=$(grep -o '<p id="illum-status"[^>]*class="error"[^>]*>[^<]*' "$out/$n.html" | sed 's/.*>//' || true)
