@@ -2,6 +2,7 @@
 // The pinhole camera of model.md §4 and §7: position/target (up = +Z) or spherical coordinates
 // (θ, φ, dist) about the target, gluLookAt/gluPerspective matrices, one ray per pixel centre.
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -50,6 +51,27 @@ struct Camera {
   /// Projects a world point to image coordinates in pixels (x right, y down); returns
   /// false if the point is behind the eye.
   bool project(glm::vec3 p, int width, int height, float& x, float& y) const;
+};
+
+/// The rays of a width x height picture (model.md §7) with the camera's basis and field of
+/// view worked out once: through(x, y) is camera.rayThrough(x, y, width, height), bit for bit
+/// (rayThrough is made of it), for renderers that shoot a ray per pixel.
+struct PixelRays {
+  glm::vec3 origin, right, trueUp, forward;  ///< the eye and the view's axes (Camera::basis)
+  double tanHalf;                            ///< tan(fovy / 2)
+  double aspect;                             ///< width / height
+  int width, height;                         ///< of the picture, in pixels
+  /// The rays of `camera` for a width x height picture.
+  PixelRays(const Camera& camera, int width, int height);
+  /// Ray through image point (x, y) in pixels, (0,0) the top-left corner of the image.
+  Ray through(float x, float y) const {
+    // Normalised device coordinates of the image point: x right, y up, in [-1,1].
+    const double ndcX = 2.0 * x / width - 1.0;
+    const double ndcY = 1.0 - 2.0 * y / height;
+    const glm::vec3 d = forward + static_cast<float>(ndcX * tanHalf * aspect) * right +
+                        static_cast<float>(ndcY * tanHalf) * trueUp;
+    return Ray{origin, glm::normalize(d)};
+  }
 };
 
 }  // namespace illum

@@ -85,16 +85,15 @@ struct Rng {
 };
 
 /// The material and normal at a hit once textures, bump maps and normal maps are applied
-/// (docs/model.md §5): `out` is m with its colour textured, N (facing the viewer) tilted.
-/// The texture multiplies the colour; a bump map tilts N by the height's gradient along the
-/// tangent frame, N' = normalize(N − s (h_u T + h_v B)); a normal map replaces N by
-/// T n_x + B n_y + N n_z with n = 2·rgb − 1 (tangent space, T = ∂P/∂u, B = N × T)
-/// (docs/raytracing.md). Inlined into shadeHit, its one caller, as lightVisibility is (as
-/// they were when they were the CPU renderer's own static functions: the same speed).
-[[gnu::always_inline]] inline void applyDetail(const Material& m, const SurfaceHit& hit,
-                                               Material& out, glm::vec3& N) {
-  out = m;
-  if (m.texture.present()) out.color = m.color * m.texture.sample(hit.uv);
+/// (docs/model.md §5): m (a copy of the object's material) gets its colour textured, N
+/// (facing the viewer) is tilted. The texture multiplies the colour; a bump map tilts N by
+/// the height's gradient along the tangent frame, N' = normalize(N − s (h_u T + h_v B)); a
+/// normal map replaces N by T n_x + B n_y + N n_z with n = 2·rgb − 1 (tangent space,
+/// T = ∂P/∂u, B = N × T) (docs/raytracing.md). Inlined into shadeHit, its one caller, as
+/// lightVisibility is (as they were when they were the CPU renderer's own static functions:
+/// the same speed).
+[[gnu::always_inline]] inline void applyDetail(Material& m, const SurfaceHit& hit, glm::vec3& N) {
+  if (m.texture.present()) m.color = m.color * m.texture.sample(hit.uv);
   if (!m.bump.present() && !m.normalMap.present()) return;
   glm::vec3 T = hit.tangent - glm::dot(hit.tangent, N) * N;  // Gram-Schmidt against N
   const float lt = glm::length(T);
@@ -121,6 +120,7 @@ struct Frame {
   const Scene& scene;
   const B& backend;
   ShadingContext ctx;
+  PixelRays pixelRays;  ///< the camera's rays through the picture
   glm::vec3 forward;
   int width, height;          ///< of the whole picture
   int y0;                     ///< first row of the band being rendered (img and depth hold it)
@@ -191,7 +191,7 @@ glm::vec3 shadeHit(const Frame<B>& f, const Ray& ray, const SurfaceHit& hit, int
   const bool backFacing = glm::dot(hit.normal, ray.direction) > 0.0f;
   glm::vec3 N = backFacing ? -hit.normal : hit.normal;
   std::optional<Material> detailed;  // only materials with surface detail are copied
-  if (obj.material.hasDetail()) applyDetail(obj.material, hit, detailed.emplace(), N);
+  if (obj.material.hasDetail()) applyDetail(detailed.emplace(obj.material), hit, N);
   const Material& m = detailed ? *detailed : obj.material;
   if (!f.whitted) return shadePoint(f.ctx, m, hit.position, N, ray.origin, f.scene.lights);
 
@@ -249,11 +249,12 @@ glm::vec3 traceRay(const Frame<B>& f, const Ray& ray, int depth, Rng& rng) {
   return shadeHit(f, ray, hit, depth, rng);
 }
 
-/// A primary ray through image point (x, y): clipped by depth along the view axis against
-/// the near and far planes, as OpenGL does; false when it looks away from the view axis.
-inline bool primaryRay(const Camera& cam, glm::vec3 forward, int width, int height, float x,
+/// A primary ray through image point (x, y) (Camera::rayThrough's): clipped by depth along the
+/// view axis against the near and far planes, as OpenGL does; false when it looks away from
+/// the view axis.
+inline bool primaryRay(const Camera& cam, const PixelRays& rays, glm::vec3 forward, float x,
                        float y, Ray& ray, float& tnear, float& tfar) {
-  ray = cam.rayThrough(x, y, width, height);
+  ray = rays.through(x, y);
   const float cosAxis = glm::dot(ray.direction, forward);
   if (cosAxis <= 0.0f) return false;
   tnear = cam.near / cosAxis;
@@ -274,7 +275,7 @@ void shadeSpan(const Frame<B>& f, Image& img, int i0, int n, int j) {
     tfar[k] = -1.0f;
     rays[k] = Ray{f.scene.camera.position, f.forward};
     if (k < n)
-      valid[k] = primaryRay(f.scene.camera, f.forward, f.width, f.height, i0 + k + 0.5f, j + 0.5f,
+      valid[k] = primaryRay(f.scene.camera, f.pixelRays, f.forward, i0 + k + 0.5f, j + 0.5f,
                             rays[k], tnear[k], tfar[k]);
   }
   SurfaceHit hits[8];
@@ -309,7 +310,7 @@ void shadeSupersampled(const Frame<B>& f, Image& img, int i, int j) {
     float tnear = 0, tfar = 0;
     SurfaceHit hit;
     glm::vec3 c = f.scene.background;
-    if (primaryRay(cam, f.forward, f.width, f.height, x, y, ray, tnear, tfar) &&
+    if (primaryRay(cam, f.pixelRays, f.forward, x, y, ray, tnear, tfar) &&
         f.backend.intersect(ray, tnear, tfar, hit))
       c = shadeHit(f, ray, hit, 0, rng);
     sum += glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
@@ -319,9 +320,8 @@ void shadeSupersampled(const Frame<B>& f, Image& img, int i, int j) {
     Ray ray;
     float tnear = 0, tfar = 0;
     SurfaceHit hit;
-    const bool ok =
-        primaryRay(cam, f.forward, f.width, f.height, i + 0.5f, j + 0.5f, ray, tnear, tfar) &&
-        f.backend.intersect(ray, tnear, tfar, hit);
+    const bool ok = primaryRay(cam, f.pixelRays, f.forward, i + 0.5f, j + 0.5f, ray, tnear, tfar) &&
+                    f.backend.intersect(ray, tnear, tfar, hit);
     (*f.depth)[pixel - static_cast<std::size_t>(f.y0) * f.width] =
         ok ? hit.t * glm::dot(ray.direction, f.forward) : std::numeric_limits<float>::infinity();
   }
@@ -341,6 +341,7 @@ void traceBands(const B& backend, const Scene& scene, const RenderOptions& optio
   tracer::Frame<B> f{scene,
                      backend,
                      {},
+                     PixelRays(scene.camera, options.width, options.height),
                      scene.camera.forward(),
                      options.width,
                      options.height,

@@ -6,6 +6,7 @@
 // into SurfaceHits with the same functions, so that their pictures agree.
 
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -91,13 +92,73 @@ inline double sphereHit(const SphereGeom& s, const glm::dvec3& o, const glm::dve
   return t;
 }
 
+// The two surface points below are inline, so that each backend's hit loop compiles them in
+// (out of line, the CPU renderer's primary rays lost about 3 % of their speed).
+
 /// The surface point where `ray` meets sphere `s` at t (the float distance kept for the hit),
 /// with the normal `ng` sphereHit gave: the point reprojected onto the sphere in double, the
 /// sphere's uv (longitude, latitude) and tangent.
-SurfaceHit sphereSurface(const SphereGeom& s, const Ray& ray, float t, glm::vec3 ng);
+inline SurfaceHit sphereSurface(const SphereGeom& s, const Ray& ray, float t, glm::vec3 ng) {
+  SurfaceHit h;
+  h.t = t;
+  h.object = s.object;
+  // The hit point projected back onto the surface (in double precision, object space), so
+  // that its error is that of its own coordinates, not of the ray's origin and length:
+  // secondary rays then need only a tiny offset to leave the surface (illum/optics.h).
+  const glm::dvec3 o(ray.origin), d(ray.direction);
+  const glm::dvec3 po =
+      glm::dvec3(s.objectFromWorld * glm::dvec4(o + static_cast<double>(t) * d, 1.0));
+  const double lo = glm::length(po);
+  const glm::dvec3 pu = lo > 0.0 ? po / lo : po;
+  h.position = glm::vec3(s.worldFromObject * glm::dvec4(pu, 1.0));
+  // uv as makeSphere lays them: u = longitude / 2π, v = latitude / π + ½.
+  constexpr double kPi = 3.14159265358979323846;
+  double u = std::atan2(pu.y, pu.x) / (2.0 * kPi);
+  if (u < 0.0) u += 1.0;
+  h.uv = glm::vec2(static_cast<float>(u),
+                   static_cast<float>(std::asin(glm::clamp(pu.z, -1.0, 1.0)) / kPi + 0.5));
+  const glm::dvec3 tw = glm::dmat3(s.worldFromObject) * glm::dvec3(-pu.y, pu.x, 0.0);
+  const double lt = glm::length(tw);
+  h.tangent = lt > 1e-12 ? glm::vec3(tw / lt) : glm::vec3(0.0f);
+  h.normal = ng;
+  h.geometricNormal = ng;
+  return h;
+}
 
-/// The surface point of triangle `tri` of mesh `g` at barycentric (u, v) (p = (1−u−v)·p0 +
-/// u·p1 + v·p2), found at distance t: the smooth normal, the triangle's own, uv and tangent.
-SurfaceHit meshSurface(const MeshGeom& g, unsigned tri, float u, float v, float t);
+/// The surface point of triangle `triangle` of mesh `g` at barycentric (u, v) (p = (1−u−v)·p0
+/// + u·p1 + v·p2), found at distance t: the smooth normal, the triangle's own, uv and tangent.
+inline SurfaceHit meshSurface(const MeshGeom& g, unsigned triangle, float u, float v, float t) {
+  SurfaceHit h;
+  h.t = t;
+  const glm::uvec3 tri = g.triangles[triangle];
+  const float w = 1.0f - u - v;
+  h.object = g.object;
+  // Barycentric interpolation (p = w·p0 + u·p1 + v·p2) of the vertex normals, then
+  // normalisation: what OpenGL's perspective-correct varyings + normalize() give (model.md §7).
+  h.position = w * g.positions[tri.x] + u * g.positions[tri.y] + v * g.positions[tri.z];
+  const glm::vec3 n = w * g.normals[tri.x] + u * g.normals[tri.y] + v * g.normals[tri.z];
+  // The triangle's own normal, counter-clockwise = outward: (p1 − p0) × (p2 − p0).
+  const glm::vec3 ng =
+      glm::cross(g.positions[tri.y] - g.positions[tri.x], g.positions[tri.z] - g.positions[tri.x]);
+  const float lg = glm::length(ng);
+  h.geometricNormal = lg > 0.0f ? ng / lg : glm::vec3(0.0f, 0.0f, 1.0f);
+  const float len = glm::length(n);
+  h.normal = len > 0.0f ? n / len : h.geometricNormal;
+  if (!g.uvs.empty()) {
+    const glm::vec2 t0 = g.uvs[tri.x], t1 = g.uvs[tri.y], t2 = g.uvs[tri.z];
+    h.uv = w * t0 + u * t1 + v * t2;
+    // ∂P/∂u of the triangle from its edges in position and uv space.
+    const glm::vec3 e1 = g.positions[tri.y] - g.positions[tri.x],
+                    e2 = g.positions[tri.z] - g.positions[tri.x];
+    const glm::vec2 d1 = t1 - t0, d2 = t2 - t0;
+    const float det = d1.x * d2.y - d2.x * d1.y;
+    if (std::abs(det) > 1e-20f) {
+      const glm::vec3 dpdu = (d2.y * e1 - d1.y * e2) / det;
+      const float lt = glm::length(dpdu);
+      if (lt > 0.0f) h.tangent = dpdu / lt;
+    }
+  }
+  return h;
+}
 
 }  // namespace illum

@@ -81,16 +81,16 @@ glm::mat4 Camera::clipFromView(float aspect) const {
 }
 
 Ray Camera::rayThrough(float x, float y, int width, int height) const {
-  glm::vec3 r, u, f;
-  basis(r, u, f);
-  // Normalised device coordinates of the image point: x right, y up, in [-1,1].
-  const double ndcX = 2.0 * x / width - 1.0;
-  const double ndcY = 1.0 - 2.0 * y / height;
-  const double tanHalf = std::tan(glm::radians(static_cast<double>(fovy)) * 0.5);
-  const double aspect = static_cast<double>(width) / height;
-  const glm::vec3 d =
-      f + static_cast<float>(ndcX * tanHalf * aspect) * r + static_cast<float>(ndcY * tanHalf) * u;
-  return Ray{position, glm::normalize(d)};
+  return PixelRays(*this, width, height).through(x, y);
+}
+
+PixelRays::PixelRays(const Camera& camera, int w, int h)
+    : origin(camera.position),
+      tanHalf(std::tan(glm::radians(static_cast<double>(camera.fovy)) * 0.5)),
+      aspect(static_cast<double>(w) / h),
+      width(w),
+      height(h) {
+  camera.basis(right, trueUp, forward);
 }
 
 bool Camera::project(glm::vec3 p, int width, int height, float& x, float& y) const {
