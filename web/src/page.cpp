@@ -29,19 +29,6 @@ namespace {
 
 PageState& s = page();
 
-// Runs f; returns 0, or 1 with the message kept for illum_error().
-template <class F>
-int guarded(F f) {
-  try {
-    f();
-    s.error.clear();
-    return 0;
-  } catch (const std::exception& e) {
-    s.error = e.what();
-    return 1;
-  }
-}
-
 // The overlay the page adds to the scene's: axes (Ctrl+r), the lights as points while the
 // mouse moves them, the probe's vectors as arrows (the desktop viewer's, apps/viewer).
 gl::Overlay pageOverlay() {

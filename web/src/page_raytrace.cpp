@@ -19,20 +19,6 @@
 namespace illum::web {
 namespace {
 
-// Runs f; returns 0, or 1 with the message kept for illum_error() (as page.cpp's entries do).
-template <class F>
-int guarded(F f) {
-  PageState& s = page();
-  try {
-    f();
-    s.error.clear();
-    return 0;
-  } catch (const std::exception& e) {
-    s.error = e.what();
-    return 1;
-  }
-}
-
 // Traces one view of the page's size with a component mask into the canvas at column x0.
 void traceView(int components, int x0) {
   PageState& s = page();

@@ -5,6 +5,7 @@
 
 #include <emscripten/html5.h>
 
+#include <exception>
 #include <memory>
 #include <string>
 
@@ -64,6 +65,20 @@ struct PageState {
 
 /// The page's one state.
 PageState& page();
+
+/// Runs f for an entry point of the page: returns 0, or 1 with the exception's message kept
+/// in page().error for illum_error().
+template <class F>
+int guarded(F f) {
+  try {
+    f();
+    page().error.clear();
+    return 0;
+  } catch (const std::exception& e) {
+    page().error = e.what();
+    return 1;
+  }
+}
 
 /// Probes the surface point under canvas pixel (x, y) of a view (its top-left corner is
 /// (0, 0)); selects the object hit. Returns whether a surface was hit.
